@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.21)
+project(aobest
+    VERSION 0.1.0
+    DESCRIPTION "Robust, compliant assembly by optimal belief-space planning (AO-B-EST)"
+    LANGUAGES CXX)
+
+# Options default to "am I the top-level project", so a parent that uses
+# add_subdirectory() gets the library targets only.
+option(AOBEST_BUILD_TESTS "Build aobest's tests" ${PROJECT_IS_TOP_LEVEL})
+option(AOBEST_BUILD_EXAMPLES "Build aobest's examples, demo and benchmark harness" ${PROJECT_IS_TOP_LEVEL})
+option(AOBEST_INSTALL "Generate aobest's install rules" ${PROJECT_IS_TOP_LEVEL})
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# aobest::core: concepts, belief, sampling, cost, planners, the assembly model
+# and the analytic backend. Header-only; needs Eigen only.
+add_library(aobest_core INTERFACE)
+add_library(aobest::core ALIAS aobest_core)
+set_target_properties(aobest_core PROPERTIES EXPORT_NAME core)
+target_include_directories(aobest_core INTERFACE
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(aobest_core INTERFACE cxx_std_20)
+target_link_libraries(aobest_core INTERFACE Eigen3::Eigen Threads::Threads)
+
+if(AOBEST_INSTALL)
+    include(cmake/aobest-install.cmake)
+endif()
+
+if(AOBEST_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+endif()
+
+if(AOBEST_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

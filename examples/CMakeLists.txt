@@ -1,0 +1,1 @@
+# Examples, the README's demo and the benchmark harness.

@@ -1,0 +1,71 @@
+#pragma once
+// The toy peg: planar peg-in-hole on the analytic backend (`toy-peg`).
+//
+//   peg 10 mm x 50 mm, 0.1 kg      hole 10.5 mm wide, 25 mm deep
+//                                  (0.25 mm a side: the paper's 5 % / 0.5 mm)
+//   ┌──┐  start: peg bottom 15 mm above the surface, over the hole
+//   │  │
+//   └──┘
+//  ████████    ████████  z = 0
+//  ████████    ████████
+//  ████████    ████████  z = -25 mm: goal, peg bottom on the hole's floor
+//  ██████████████████
+//
+// Grasp noise σ = 2.5 mm and 0.015 rad is ten times the clearance per side,
+// so a plan for the nominal grasp alone (standard EST) mostly lands the peg
+// on the top face; robust plans find the hole through contact.
+
+#include "aobest/backends/analytic/planar_box_engine.hpp"
+#include "aobest/models/assembly_task.hpp"
+#include "aobest/models/impedance.hpp"
+
+#include <limits>
+
+namespace aobest::analytic {
+
+struct ToyPeg {
+    PlanarBoxScene scene;
+    AssemblyTask task;
+};
+
+[[nodiscard]] inline ToyPeg toy_peg() {
+    constexpr double peg_width = 0.010;
+    constexpr double peg_length = 0.050;
+    constexpr double hole_width = 0.0105;
+    constexpr double hole_depth = 0.025;
+    constexpr double block = 0.060;  // half-width of the whole fixture
+
+    ToyPeg toy;
+    PlanarBoxScene& scene = toy.scene;
+    scene.object_half_extents = {0.5 * peg_width, 0.5 * peg_length};
+    scene.inertia = driven_body(solid_box(0.1, Vector3(peg_width, peg_width, peg_length)), ApparentInertia{});
+    const double side_half = 0.5 * (block - 0.5 * hole_width);
+    scene.obstacles = {
+        {{-(0.5 * hole_width + side_half), -0.5 * hole_depth}, {side_half, 0.5 * hole_depth}},
+        {{+(0.5 * hole_width + side_half), -0.5 * hole_depth}, {side_half, 0.5 * hole_depth}},
+        {{0.0, -hole_depth - 0.005}, {block, 0.005}},
+    };
+
+    AssemblyTask& task = toy.task;
+    task.name = "toy-peg";
+    task.dof = DofProjection::planar3;
+    task.start.position = Vector3(0.0, 0.0, 0.5 * peg_length + 0.015);
+    task.goal.goal.position = Vector3(0.0, 0.0, -hole_depth + 0.5 * peg_length);
+    task.goal.radius_m = 0.001;
+    task.goal.rotation_length_m = 0.02;
+    task.goal.fraction = 0.9;
+    task.planner.min_surviving_fraction = 0.9;
+    task.assembly.bounds.min_position_m = Vector3(-0.03, -1.0, -0.03);
+    task.assembly.bounds.max_position_m = Vector3(0.03, 1.0, 0.06);
+    task.assembly.bounds.max_rotation_rad = 0.3;
+    task.sampler.dof = task.dof;
+    task.sampler.max_linear_speed_mps = 0.05;
+    task.sampler.max_angular_speed_radps = 0.3;
+    task.sampler.min_duration_s = 0.05;
+    task.sampler.max_duration_s = 0.5;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    task.cell_size << 0.005, inf, 0.005, inf, 0.05, inf;
+    return toy;
+}
+
+}  // namespace aobest::analytic

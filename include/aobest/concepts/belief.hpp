@@ -1,0 +1,26 @@
+#pragma once
+// Concept `Belief`: a value in belief space that a search tree can store.
+//
+// Semantic contract (not checkable by the compiler):
+//  - A belief is a plain value: copies are independent and compare bitwise
+//    equal to their original; the tree stores one per node.
+//  - `particle_count()` is fixed over a plan; `alive_count()` never grows
+//    along a trajectory (removed particles do not come back).
+//  - `projection()` is a pure function of the value: the low-dimensional
+//    coordinates (for particles: the mean pose) a `CellMap` discretises.
+
+#include <concepts>
+#include <cstddef>
+
+namespace aobest {
+
+template <class B>
+concept Belief = std::copyable<B> && requires(const B& belief) {
+    typename B::projection_type;
+    requires B::projection_type::RowsAtCompileTime > 0;
+    { belief.particle_count() } -> std::convertible_to<std::size_t>;
+    { belief.alive_count() } -> std::convertible_to<std::size_t>;
+    { belief.projection() } -> std::convertible_to<typename B::projection_type>;
+};
+
+}  // namespace aobest

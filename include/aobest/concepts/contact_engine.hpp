@@ -1,0 +1,57 @@
+#pragma once
+// Concept `ContactEngine`: a physics backend, the layer below the assembly
+// adapter. It simulates rigid copies of one object under an applied wrench, in
+// contact with static geometry, and nothing more: it knows no impedance, no
+// belief, no planner.
+//
+// Shape (model/workspace split): the engine object is the immutable model
+// (geometry, object, time step), shared by threads; `make_world(n)` makes a
+// mutable world with `n` independent copies of the object (bodies), one per
+// particle, which touch the environment but never each other. Each thread
+// owns its worlds.
+//
+// Semantic contract:
+//  - The object frame is at the object's centre of mass, along its principal
+//    axes; `body_inertia()` gives mass (kg) and principal inertia (kg m²) of
+//    the driven body (object plus the robot's apparent inertia, see
+//    docs/design.md).
+//  - `reset_body(k, pose, twist)` restores body k exactly (clearing contact
+//    caches): what follows depends only on the values given, bit for bit.
+//  - `apply_wrench(k, w)`: world-frame force and torque about the body origin,
+//    held during the next `step()`.
+//  - `step()` advances every enabled body by `time_step()` seconds. A body's
+//    result does not depend on the other bodies in the world.
+//  - Locked DoFs (`dof()`) stay exactly at their reset values.
+//  - `penetration_depth(k)`: the deepest overlap of body k with the
+//    environment (m), 0 when apart.
+
+#include "aobest/geometry/dof.hpp"
+#include "aobest/geometry/pose.hpp"
+
+#include <concepts>
+#include <cstddef>
+
+namespace aobest {
+
+struct RigidInertia {
+    double mass_kg = 1.0;
+    Vector3 principal_inertia_kgm2 = Vector3::Ones();
+};
+
+template <class E>
+concept ContactEngine = requires(const E& engine, typename E::world_type& world, std::size_t body, const Pose& pose,
+                                 const Twist& twist, const Wrench& wrench, bool enabled) {
+    { engine.make_world(body) } -> std::same_as<typename E::world_type>;
+    { engine.time_step() } -> std::convertible_to<double>;
+    { engine.body_inertia() } -> std::convertible_to<RigidInertia>;
+    { engine.dof() } -> std::convertible_to<DofProjection>;
+    { world.reset_body(body, pose, twist) } -> std::same_as<void>;
+    { world.body_pose(body) } -> std::convertible_to<Pose>;
+    { world.body_twist(body) } -> std::convertible_to<Twist>;
+    { world.apply_wrench(body, wrench) } -> std::same_as<void>;
+    { world.set_enabled(body, enabled) } -> std::same_as<void>;
+    { world.step() } -> std::same_as<void>;
+    { world.penetration_depth(body) } -> std::convertible_to<double>;
+};
+
+}  // namespace aobest

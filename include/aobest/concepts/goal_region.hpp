@@ -1,0 +1,20 @@
+#pragma once
+// Concept `GoalRegion<G, B>`: the end-game region 𝒢 of the paper (Def. 2).
+//
+// Semantic contract: `contains` is a pure, thread-safe function of the belief
+// value. A planner stops at the first node whose belief it contains, so a
+// region should only contain beliefs that stay in it when the plan ends there
+// (for assembly: particles and set point at rest, see ParticleGoalBall).
+
+#include "aobest/concepts/belief.hpp"
+
+#include <concepts>
+
+namespace aobest {
+
+template <class G, class B>
+concept GoalRegion = Belief<B> && requires(const G& goal, const B& belief) {
+    { goal.contains(belief) } -> std::convertible_to<bool>;
+};
+
+}  // namespace aobest

@@ -1,0 +1,270 @@
+#pragma once
+// AssemblyDynamics: the impedance-controlled assembly model over any physics
+// engine. Turns a `ContactEngine` into a `DynamicsBackend` over
+// `ParticleBelief` with `SetPointRamp` controls (the `integrate` step of
+// Algorithm 1):
+//
+//  1. the set point follows the ramp: its twist is linear in time, its pose
+//     the exact integral of that twist per step (trapezoidal, exact for a
+//     linear velocity; rotations composed on the left in world coordinates);
+//  2. each particle gets -h of Eq. 6 through its own grasp (impedance.hpp);
+//  3. a particle is removed at the first instant (knots included) where h
+//     exceeds the wrench limit, or its state stops being finite;
+//  4. the segment cost is Σ_steps Δt · (l_min + mean over alive particles of
+//     ℓ(p_i)), ℓ evaluated at the start of each step (Eq. 5, rectangle rule).
+//
+// Parallelism: the particles are split into contiguous chunks, one physics
+// world per chunk, run on a thread pool. Particles are independent (each
+// touches only the static environment) and each step's cost is reduced in
+// particle order on one thread, so results are bit-identical for any number
+// of threads.
+
+#include "aobest/belief/particle_belief.hpp"
+#include "aobest/concepts/contact_engine.hpp"
+#include "aobest/concepts/cost_function.hpp"
+#include "aobest/concepts/dynamics_backend.hpp"
+#include "aobest/cost/spring_work.hpp"
+#include "aobest/detail/thread_pool.hpp"
+#include "aobest/errors.hpp"
+#include "aobest/models/impedance.hpp"
+#include "aobest/sampling/set_point_ramp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace aobest {
+
+/// The bounded set-point space (paper, Sec. III-B): a segment whose set point
+/// leaves it is invalid.
+struct SetPointBounds {
+    Vector3 min_position_m = Vector3::Constant(-std::numeric_limits<double>::infinity());
+    Vector3 max_position_m = Vector3::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Quaterniond reference_orientation = Eigen::Quaterniond::Identity();
+    double max_rotation_rad = std::numbers::pi;  ///< from the reference orientation, > 0
+
+    void validate() const {
+        for (int a = 0; a < 3; ++a) {
+            const std::string axis = "[" + std::to_string(a) + "]";
+            if (std::isnan(min_position_m[a])) detail::refuse("bounds.min_position_m" + axis, "nan", "is not a number");
+            if (!(max_position_m[a] > min_position_m[a]))
+                detail::refuse("bounds.max_position_m" + axis, detail::describe(max_position_m[a]),
+                               "must exceed bounds.min_position_m" + axis + " = " + detail::describe(min_position_m[a]));
+        }
+        require_finite_entries("bounds.reference_orientation", reference_orientation.coeffs());
+        require_positive("bounds.max_rotation_rad", max_rotation_rad);
+    }
+
+    [[nodiscard]] bool contains(const Pose& p) const {
+        return (p.position.array() >= min_position_m.array()).all() &&
+               (p.position.array() <= max_position_m.array()).all() &&
+               rotation_log(p.orientation * reference_orientation.conjugate()).norm() <= max_rotation_rad;
+    }
+};
+
+struct AssemblyParams {
+    ImpedanceParams impedance;
+    WrenchLimits limits;
+    SetPointBounds bounds;
+    std::size_t threads = 1;  ///< threads used to propagate particles, >= 1
+
+    void validate() const {
+        impedance.validate();
+        limits.validate();
+        bounds.validate();
+        require_nonzero_count("threads", threads);
+    }
+};
+
+template <ContactEngine Engine, CostFunction<ImpedanceSample> Cost = SpringWork>
+class AssemblyDynamics {
+public:
+    using belief_type = ParticleBelief;
+    using control_type = SetPointRamp;
+    using engine_type = Engine;
+
+    class Workspace {
+    public:
+        explicit Workspace(std::size_t threads) : pool_(std::make_unique<detail::ThreadPool>(threads)) {}
+
+    private:
+        friend class AssemblyDynamics;
+        std::unique_ptr<detail::ThreadPool> pool_;
+        std::vector<typename Engine::world_type> worlds_;
+        std::size_t bodies_per_world_ = 0;
+        std::vector<SetPoint> set_points_;   // per step of the current segment, knots included
+        std::vector<double> rates_;          // particle-major: rates_[i * steps + k]
+        std::vector<std::size_t> removed_at_;  // step of removal, `steps + 1` if never
+    };
+    using workspace_type = Workspace;
+
+    AssemblyDynamics(Engine engine, const AssemblyParams& params, Cost cost = Cost{})
+        : engine_(std::move(engine)), params_(params), cost_(std::move(cost)),
+          impedance_(params.impedance, engine_.body_inertia()) {
+        params.validate();
+        require_positive("engine.time_step_s", engine_.time_step());
+        require_positive("cost.time_rate", cost_.time_rate());
+    }
+
+    [[nodiscard]] Workspace make_workspace() const { return Workspace(params_.threads); }
+    [[nodiscard]] double time_step() const { return engine_.time_step(); }
+    [[nodiscard]] double duration(const SetPointRamp& u) const { return u.duration_s; }
+    [[nodiscard]] const Engine& engine() const noexcept { return engine_; }
+    [[nodiscard]] const AssemblyParams& params() const noexcept { return params_; }
+    [[nodiscard]] const Impedance& impedance() const noexcept { return impedance_; }
+    [[nodiscard]] const Cost& cost() const noexcept { return cost_; }
+
+    /// Number of whole time steps in `duration_s`; refuses anything else.
+    [[nodiscard]] std::size_t steps_of(double duration_s) const {
+        const double dt = engine_.time_step();
+        require_positive("control.duration_s", duration_s);
+        const double n = std::round(duration_s / dt);
+        if (n < 1.0 || std::abs(n * dt - duration_s) > 1e-9 * std::max(1.0, duration_s))
+            detail::refuse("control.duration_s", detail::describe(duration_s),
+                           "must be a positive whole multiple of the time step " + detail::describe(dt) + " s");
+        return static_cast<std::size_t>(n);
+    }
+
+    SegmentOutcome propagate(const ParticleBelief& from, const SetPointRamp& control, ParticleBelief& to,
+                             Workspace& ws) const {
+        require_finite_entries("control.end_twist", control.end_twist);
+        const std::size_t steps = steps_of(control.duration_s);
+        const std::size_t n = from.particle_count();
+        to = from;
+        fill_set_points(from.set_point, control, steps, ws.set_points_);
+        SegmentOutcome outcome;
+        for (const SetPoint& sp : ws.set_points_) outcome.in_bounds = outcome.in_bounds && params_.bounds.contains(sp.pose);
+        if (!outcome.in_bounds) return outcome;  // invalid: skip the physics
+        ws.rates_.assign(n * steps, 0.0);
+        ws.removed_at_.assign(n, steps + 1);
+
+        const std::size_t chunks = std::min(ws.pool_->size(), std::max<std::size_t>(n, 1));
+        const std::size_t per_chunk = (n + chunks - 1) / std::max<std::size_t>(chunks, 1);
+        ensure_worlds(ws, chunks, per_chunk);
+        ws.pool_->run(chunks, [&](std::size_t chunk) {
+            const std::size_t first = chunk * per_chunk;
+            const std::size_t last = std::min(n, first + per_chunk);
+            simulate_chunk(ws.worlds_[chunk], first, last, steps, ws, to);
+        });
+
+        for (std::size_t i = 0; i < n; ++i)
+            if (from.particles[i].alive && !to.particles[i].alive) ++outcome.removed;
+        const double dt = engine_.time_step();
+        for (std::size_t k = 0; k < steps; ++k) {
+            double sum = 0.0;
+            std::size_t alive = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!from.particles[i].alive || ws.removed_at_[i] <= k) continue;
+                sum += ws.rates_[i * steps + k];
+                ++alive;
+            }
+            const double mean = alive > 0 ? sum / static_cast<double>(alive) : 0.0;
+            outcome.cost += dt * (cost_.time_rate() + mean);
+        }
+        to.set_point = ws.set_points_[steps];
+        to.time_s = from.time_s + static_cast<double>(steps) * dt;
+        return outcome;
+    }
+
+    /// Refuses a start belief with a particle inside the environment
+    /// (deeper than `tolerance_m`), naming the particle and the depth.
+    void check_start(const ParticleBelief& start, double tolerance_m = 1e-6) const {
+        auto world = engine_.make_world(1);
+        world.set_enabled(0, true);
+        for (std::size_t i = 0; i < start.particle_count(); ++i) {
+            const Particle& p = start.particles[i];
+            require_finite_entries("start.particles[" + std::to_string(i) + "].pose.position", p.pose.position);
+            world.reset_body(0, p.pose, p.twist);
+            const double depth = world.penetration_depth(0);
+            if (depth > tolerance_m)
+                detail::refuse("start.particles[" + std::to_string(i) + "]", detail::describe(depth) + " m",
+                               "of overlap: the start is in collision with the environment");
+        }
+    }
+
+private:
+    void fill_set_points(const SetPoint& start, const SetPointRamp& control, std::size_t steps,
+                         std::vector<SetPoint>& out) const {
+        const double dt = engine_.time_step();
+        out.resize(steps + 1);
+        out[0] = start;
+        const Twist delta = control.end_twist - start.twist;
+        for (std::size_t k = 1; k <= steps; ++k) {
+            SetPoint& sp = out[k];
+            const SetPoint& prev = out[k - 1];
+            sp.twist = k == steps ? control.end_twist
+                                  : (start.twist + delta * (static_cast<double>(k) / static_cast<double>(steps))).eval();
+            const Twist mid = 0.5 * (prev.twist + sp.twist);
+            sp.pose.position = prev.pose.position + dt * mid.head<3>();
+            sp.pose.orientation = (rotation_exp(dt * mid.tail<3>()) * prev.pose.orientation).normalized();
+        }
+    }
+
+    void ensure_worlds(Workspace& ws, std::size_t chunks, std::size_t per_chunk) const {
+        if (ws.worlds_.size() >= chunks && ws.bodies_per_world_ >= per_chunk) return;
+        const std::size_t bodies = std::max(per_chunk, ws.bodies_per_world_);
+        ws.worlds_.clear();
+        for (std::size_t c = 0; c < chunks; ++c) ws.worlds_.push_back(engine_.make_world(bodies));
+        ws.bodies_per_world_ = bodies;
+    }
+
+    [[nodiscard]] static bool finite_state(const Particle& p) {
+        return p.pose.position.allFinite() && p.pose.orientation.coeffs().allFinite() && p.twist.allFinite();
+    }
+
+    // Checks the wrench limit at the particle's current state; on a breach
+    // marks it removed at `step` and returns false.
+    bool check_alive(Particle& p, std::size_t i, std::size_t step, const ImpedanceEvaluation& e, Workspace& ws) const {
+        if (finite_state(p) && e.sample.wrench.allFinite() && !params_.limits.exceeded(e.sample.wrench)) return true;
+        p.alive = false;
+        ws.removed_at_[i] = step;
+        return false;
+    }
+
+    void simulate_chunk(typename Engine::world_type& world, std::size_t first, std::size_t last, std::size_t steps,
+                        Workspace& ws, ParticleBelief& to) const {
+        const std::size_t capacity = ws.bodies_per_world_;
+        for (std::size_t body = 0; body < capacity; ++body) {
+            const std::size_t i = first + body;
+            const bool active = i < last && to.particles[i].alive;
+            world.set_enabled(body, active);
+            if (active) world.reset_body(body, to.particles[i].pose, to.particles[i].twist);
+        }
+        for (std::size_t k = 0; k <= steps; ++k) {
+            bool any_alive = false;
+            for (std::size_t i = first; i < last; ++i) {
+                Particle& p = to.particles[i];
+                if (!p.alive) continue;
+                const ImpedanceEvaluation e = impedance_.evaluate(p, ws.set_points_[k]);
+                if (!check_alive(p, i, k, e, ws)) {
+                    world.set_enabled(i - first, false);
+                    continue;
+                }
+                any_alive = true;
+                if (k == steps) continue;  // the end knot is checked, not stepped
+                ws.rates_[i * steps + k] = cost_.particle_rate(e.sample);
+                world.apply_wrench(i - first, Impedance::body_wrench(e));
+            }
+            if (k == steps || !any_alive) break;
+            world.step();
+            for (std::size_t i = first; i < last; ++i) {
+                Particle& p = to.particles[i];
+                if (!p.alive) continue;
+                p.pose = world.body_pose(i - first);
+                p.twist = world.body_twist(i - first);
+            }
+        }
+    }
+
+    Engine engine_;
+    AssemblyParams params_;
+    Cost cost_;
+    Impedance impedance_;
+};
+
+}  // namespace aobest

@@ -1,0 +1,74 @@
+#pragma once
+// ParticleGoalBall: the end-game region of the paper (Sec. V),
+// 𝒢 = { beliefs with at least a γ-fraction of the N particles in
+//       B_r = { x_o : d(x_o, x_goal) < r } },
+// with d the pose distance of geometry/pose.hpp. Models
+// `GoalRegion<ParticleGoalBall, ParticleBelief>`.
+//
+// A goal test on a moving snapshot is a trap: a cloud sweeping through the
+// ball passes and then drifts out. So the test also requires rest: the set
+// point's twist and each counted particle's twist below the rest speeds.
+// Then the plan ends with the robot at rest and the parts where they stay.
+// Removed particles count as outside (the fraction is of all N).
+
+#include "aobest/belief/particle_belief.hpp"
+#include "aobest/errors.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+namespace aobest {
+
+struct GoalBallParams {
+    Pose goal;                            ///< nominal object pose at the goal
+    double radius_m = 0.001;              ///< r, > 0
+    double rotation_length_m = 0.02;      ///< converts rad into m in d(·), >= 0
+    double fraction = 1.0;                ///< γ in (0, 1]
+    double rest_speed_mps = 0.005;        ///< > 0; linear speed counted as rest
+    double rest_angular_speed_radps = 0.05;  ///< > 0; angular speed counted as rest
+
+    void validate() const {
+        require_finite_entries("goal.pose.position", goal.position);
+        require_finite_entries("goal.pose.orientation", goal.orientation.coeffs());
+        require_positive("goal.radius_m", radius_m);
+        require_non_negative("goal.rotation_length_m", rotation_length_m);
+        require_in_left_open("goal.fraction", fraction, 0.0, 1.0);
+        require_positive("goal.rest_speed_mps", rest_speed_mps);
+        require_positive("goal.rest_angular_speed_radps", rest_angular_speed_radps);
+    }
+};
+
+class ParticleGoalBall {
+public:
+    explicit ParticleGoalBall(const GoalBallParams& params) : params_(params) { params.validate(); }
+
+    /// One particle is alive, at rest and inside the ball.
+    [[nodiscard]] bool reached(const Particle& p) const {
+        return p.alive && at_rest(p.twist) &&
+               pose_distance(p.pose, params_.goal, params_.rotation_length_m) < params_.radius_m;
+    }
+
+    [[nodiscard]] bool contains(const ParticleBelief& belief) const {
+        if (!at_rest(belief.set_point.twist)) return false;
+        std::size_t inside = 0;
+        for (const auto& p : belief.particles) inside += reached(p) ? 1U : 0U;
+        return inside >= required(belief.particle_count());
+    }
+
+    /// The least number of the N particles that must reach the ball.
+    [[nodiscard]] std::size_t required(std::size_t n) const {
+        const auto k = static_cast<std::size_t>(std::ceil(params_.fraction * static_cast<double>(n) - 1e-9));
+        return k == 0 ? 1 : k;
+    }
+
+    [[nodiscard]] const GoalBallParams& params() const noexcept { return params_; }
+
+private:
+    [[nodiscard]] bool at_rest(const Twist& t) const {
+        return t.head<3>().norm() <= params_.rest_speed_mps && t.tail<3>().norm() <= params_.rest_angular_speed_radps;
+    }
+
+    GoalBallParams params_;
+};
+
+}  // namespace aobest

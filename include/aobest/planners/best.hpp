@@ -1,0 +1,166 @@
+#pragma once
+// B-EST, the paper's Algorithm 1 (Sec. IV-A): an expansive space tree
+// (Hsu et al.) over beliefs. Models `FeasiblePlanner`, so AO-x can wrap it.
+//
+//   V = {s_start}
+//   while withinTimeBudget():
+//     s  = sampleWeighted(V)          // CellMap::sample
+//     u  = sampleControl()            // ControlSampler::sample
+//     s' = integrate(s, u)            // DynamicsBackend::propagate
+//     if isValid(s, u, c_best):       // in bounds, cost < bound, enough particles, t <= T_max
+//       V.append(s'); E.append(s, u, s')
+//       if s' ∈ 𝒢: return trajectory to s'
+//   return failure
+//
+// Standard EST is this planner with a one-particle belief (the nominal grasp).
+// All randomness comes from the planner's own Rng, drawn on the calling
+// thread, so a seed and an iteration budget fix the tree.
+
+#include "aobest/concepts/cell_map.hpp"
+#include "aobest/concepts/control_sampler.hpp"
+#include "aobest/concepts/dynamics_backend.hpp"
+#include "aobest/concepts/goal_region.hpp"
+#include "aobest/errors.hpp"
+#include "aobest/planners/plan.hpp"
+#include "aobest/planners/search_tree.hpp"
+#include "aobest/planners/termination.hpp"
+#include "aobest/sampling/random.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+namespace aobest {
+
+struct BestParams {
+    /// isValid: the fraction of the N particles that must survive, in (0, 1].
+    /// A node below the goal's γ can never reach the goal; default 1 keeps
+    /// only beliefs in which no particle broke the wrench limit.
+    double min_surviving_fraction = 1.0;
+    /// T_max of the paper (Sec. III-B): longest trajectory considered, > 0.
+    double max_plan_duration_s = 30.0;
+    /// Resolution of the cost axis AO-x adds: cell size = bound / cost_cells, > 0.
+    double cost_cells = 8.0;
+
+    void validate() const {
+        require_in_left_open("planner.min_surviving_fraction", min_surviving_fraction, 0.0, 1.0);
+        require_positive("planner.max_plan_duration_s", max_plan_duration_s);
+        require_positive("planner.cost_cells", cost_cells);
+    }
+};
+
+template <DynamicsBackend Dynamics, GoalRegion<typename Dynamics::belief_type> Goal,
+          ControlSampler<typename Dynamics::belief_type, typename Dynamics::control_type> Sampler,
+          CellMap<typename Dynamics::belief_type::projection_type> Cells>
+class Best {
+public:
+    using belief_type = typename Dynamics::belief_type;
+    using control_type = typename Dynamics::control_type;
+    using plan_type = Plan<belief_type, control_type>;
+    using tree_type = SearchTree<belief_type, control_type>;
+
+    Best(Dynamics dynamics, Goal goal, Sampler sampler, Cells cells, belief_type start, const BestParams& params,
+         std::uint64_t seed)
+        : dynamics_(std::move(dynamics)), goal_(std::move(goal)), sampler_(std::move(sampler)),
+          cells_(std::move(cells)), params_(params), rng_(seed), workspace_(dynamics_.make_workspace()),
+          start_(std::move(start)) {
+        params.validate();
+        if (start_.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
+        restart();
+    }
+
+    /// Grows the tree until a goal node of cost < `cost_bound` or `stop`.
+    plan_type plan(Termination& stop, double cost_bound = std::numeric_limits<double>::infinity()) {
+        if (std::isnan(cost_bound)) detail::refuse("cost_bound", "nan", "must be a number");
+        const std::size_t n = start_.particle_count();
+        const auto min_alive =
+            static_cast<std::size_t>(std::ceil(params_.min_surviving_fraction * static_cast<double>(n) - 1e-9));
+        while (!stop.reached(iterations_)) {
+            ++iterations_;
+            stop.report(iterations_, tree_.size());
+            const std::size_t parent = cells_.sample(rng_);
+            const auto& from = tree_[parent];
+            const control_type u = sampler_.sample(from.belief, rng_);
+            const SegmentOutcome outcome = dynamics_.propagate(from.belief, u, child_, workspace_);
+            const double cost = from.cost + outcome.cost;
+            const double time = from.time_s + dynamics_.duration(u);
+            // isValid (Algorithm 1): inside the state space, the cost bound of
+            // AO-x, enough survivors, T_max.
+            if (!outcome.in_bounds || !(cost < cost_bound) || child_.alive_count() < min_alive ||
+                time > params_.max_plan_duration_s)
+                continue;
+            const std::size_t node = tree_.add(child_, u, parent, cost, time);
+            cells_.insert(node, tree_[node].belief.projection(), cost);
+            if (goal_.contains(tree_[node].belief)) return extract(node, stop);
+        }
+        plan_type failure;
+        failure.iterations = iterations_;
+        failure.nodes = tree_.size();
+        failure.elapsed_s = stop.elapsed_s();
+        return failure;
+    }
+
+    /// Tree reuse between AO-x rounds (Hauser's AO-EST): drop nodes of cost
+    /// >= bound and file the rest under the cost axis too.
+    void prune_above(double bound) {
+        require_positive("cost_bound", bound);
+        tree_.prune_above(bound);
+        cells_.set_cost_cell_size(bound / params_.cost_cells);
+        refile();
+    }
+
+    /// The restart variant: back to the root alone, without the cost axis.
+    void restart() {
+        tree_.reset(start_);
+        cells_.set_cost_cell_size(0.0);
+        refile();
+    }
+
+    [[nodiscard]] std::size_t iterations() const noexcept { return iterations_; }
+    [[nodiscard]] std::size_t node_count() const noexcept { return tree_.size(); }
+    [[nodiscard]] const tree_type& tree() const noexcept { return tree_; }
+    [[nodiscard]] const Cells& cells() const noexcept { return cells_; }
+    [[nodiscard]] const Dynamics& dynamics() const noexcept { return dynamics_; }
+    [[nodiscard]] const belief_type& start() const noexcept { return start_; }
+
+private:
+    void refile() {
+        cells_.clear();
+        for (std::size_t i = 0; i < tree_.size(); ++i)
+            cells_.insert(i, tree_[i].belief.projection(), tree_[i].cost);
+    }
+
+    plan_type extract(std::size_t leaf, const Termination& stop) const {
+        plan_type plan;
+        plan.status = PlanStatus::solved;
+        for (const std::size_t i : tree_.path_to(leaf)) {
+            const auto& node = tree_[i];
+            if (i != 0) {
+                plan.controls.push_back(node.control);
+                plan.durations_s.push_back(dynamics_.duration(node.control));
+            }
+            plan.beliefs.push_back(node.belief);
+        }
+        plan.cost = tree_[leaf].cost;
+        plan.iterations = iterations_;
+        plan.nodes = tree_.size();
+        plan.elapsed_s = stop.elapsed_s();
+        return plan;
+    }
+
+    Dynamics dynamics_;
+    Goal goal_;
+    Sampler sampler_;
+    Cells cells_;
+    BestParams params_;
+    Rng rng_;
+    typename Dynamics::workspace_type workspace_;
+    belief_type start_;
+    tree_type tree_;
+    belief_type child_;
+    std::size_t iterations_ = 0;
+};
+
+}  // namespace aobest

@@ -1,0 +1,41 @@
+# aobest's tests: doctest executables whose test cases ctest discovers one by
+# one, compile-time checks, compile-fail checks and consumer projects.
+find_package(doctest 2.4 REQUIRED)
+include(doctest)
+
+add_library(aobest_test_main OBJECT doctest_main.cpp)
+target_link_libraries(aobest_test_main PUBLIC doctest::doctest)
+
+function(aobest_add_test_executable name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE aobest::core aobest_test_main)
+    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+        target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+    endif()
+    doctest_discover_tests(${name})
+endfunction()
+
+aobest_add_test_executable(aobest-unit-tests
+    unit/geometry/pose.cpp
+    unit/sampling/random.cpp
+    unit/sampling/grid_cell_map.cpp
+    unit/sampling/piecewise_linear_velocity.cpp
+    unit/belief/particle_belief.cpp
+    unit/cost/spring_work.cpp
+    unit/models/impedance.cpp
+    unit/models/assembly_dynamics.cpp
+    unit/models/particle_goal_ball.cpp
+    unit/models/bad_input.cpp
+    unit/planners/search_tree.cpp
+    unit/planners/best.cpp
+    unit/planners/ao_x.cpp)
+
+aobest_add_test_executable(aobest-static-tests static/concepts.cpp)
+
+aobest_add_test_executable(aobest-analytic-tests
+    backends/analytic/conformance.cpp
+    backends/analytic/toy_peg.cpp)
+
+add_subdirectory(static/compile_fail)
+add_subdirectory(cmake)

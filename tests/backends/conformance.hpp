@@ -1,0 +1,163 @@
+#pragma once
+// The conformance suite every physics backend passes (doctest template
+// tests). A backend's test file defines a fixture type with
+//   using engine_type = ...;                         // a ContactEngine
+//   static engine_type engine(double floor_top_m);   // a 10 x 10 x 50 mm,
+//       0.1 kg peg (its axis along z, driven-body inertia of
+//       `driven_body(solid_box(...), ApparentInertia{})`) over one wide floor
+//       whose top face is at z = floor_top_m
+// and applies the suite with TEST_CASE_TEMPLATE_APPLY(aobest_conformance, ...).
+
+#include "aobest/aobest.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace aobest::conformance {
+
+inline constexpr double peg_half_length = 0.025;
+
+template <class Fixture>
+using DynamicsOf = AssemblyDynamics<typename Fixture::engine_type>;
+
+template <class Fixture>
+DynamicsOf<Fixture> dynamics(double floor_top_m, std::size_t threads = 1) {
+    AssemblyParams params;
+    params.threads = threads;
+    return {Fixture::engine(floor_top_m), params};
+}
+
+inline ParticleBelief one_particle(const Pose& object, const SetPoint& set_point) {
+    ParticleBelief b;
+    b.set_point = set_point;
+    Particle p;
+    p.pose = object;
+    b.particles.push_back(p);
+    return b;
+}
+
+/// Critically damped step response: e(t) = e0 (1 + ω t) exp(-ω t).
+inline double critical_response(double e0, double omega, double t) {
+    return e0 * (1.0 + omega * t) * std::exp(-omega * t);
+}
+
+}  // namespace aobest::conformance
+
+TEST_CASE_TEMPLATE_DEFINE("backend conformance", Fixture, aobest_conformance) {
+    using namespace aobest;
+    using namespace aobest::conformance;
+    const double dt_knot = 0.01;
+
+    SUBCASE("free-space spring-damper response matches the closed form") {
+        const auto dyn = dynamics<Fixture>(-1.0);
+        const RigidInertia inertia = dyn.engine().body_inertia();
+        const double wt = std::sqrt(1000.0 / inertia.mass_kg);
+        const double wr = std::sqrt(60.0 / inertia.principal_inertia_kgm2[1]);
+        const double e0 = 0.005, a0 = 0.02;
+        ParticleBelief b = one_particle({Vector3(e0, 0.0, 0.0), rotation_about_y(a0)}, SetPoint{});
+        auto ws = dyn.make_workspace();
+        ParticleBelief next;
+        double worst_translation = 0.0, worst_rotation = 0.0;
+        for (int k = 1; k <= 60; ++k) {
+            dyn.propagate(b, SetPointRamp{Twist::Zero(), dt_knot}, next, ws);
+            std::swap(b, next);
+            const double t = k * dt_knot;
+            worst_translation = std::max(
+                worst_translation, std::abs(b.particles[0].pose.position.x() - critical_response(e0, wt, t)));
+            worst_rotation = std::max(worst_rotation, std::abs(rotation_log(b.particles[0].pose.orientation).y() -
+                                                                critical_response(a0, wr, t)));
+        }
+        MESSAGE("largest deviation from the closed form: translation ", worst_translation / e0 * 100,
+                " % of the step, rotation ", worst_rotation / a0 * 100, " %");
+        CHECK(worst_translation < 0.01 * e0);
+        CHECK(worst_rotation < 0.02 * a0);
+    }
+
+    SUBCASE("a restored state gives the same bits whatever ran before") {
+        const auto dyn = dynamics<Fixture>(-0.03);
+        Rng rng(3);
+        const ParticleBelief start =
+            sample_start_belief(Pose{}, GraspNoise{}, dyn.engine().dof(), 5, rng);
+        Twist down = Twist::Zero();
+        down[2] = -0.06;
+        down[0] = 0.01;
+        const SetPointRamp u{down, 0.25};
+        auto ws = dyn.make_workspace();
+        ParticleBelief first, other, again;
+        dyn.propagate(start, u, first, ws);
+        dyn.propagate(first, u, other, ws);  // unrelated history in between
+        dyn.propagate(start, u, again, ws);
+        CHECK(bitwise_equal(first, again));
+        auto fresh = dyn.make_workspace();
+        dyn.propagate(start, u, again, fresh);
+        CHECK(bitwise_equal(first, again));
+        // And with two threads.
+        const auto dyn2 = dynamics<Fixture>(-0.03, 2);
+        auto ws2 = dyn2.make_workspace();
+        dyn2.propagate(start, u, again, ws2);
+        CHECK(bitwise_equal(first, again));
+    }
+
+    SUBCASE("contact keeps the object out of the environment") {
+        const double floor = -0.03;  // the peg's bottom hangs 5 mm above it
+        const auto dyn = dynamics<Fixture>(floor);
+        SetPoint sp;
+        sp.pose.position.z() = -0.02;  // 15 mm below contact: ~15 N onto the floor
+        ParticleBelief b = one_particle(Pose{}, sp);
+        auto ws = dyn.make_workspace();
+        ParticleBelief next;
+        auto world = dyn.engine().make_world(1);
+        world.set_enabled(0, true);
+        double deepest = 0.0;
+        for (int k = 0; k < 50; ++k) {
+            dyn.propagate(b, SetPointRamp{Twist::Zero(), dt_knot}, next, ws);
+            std::swap(b, next);
+            REQUIRE(b.particles[0].alive);
+            world.reset_body(0, b.particles[0].pose, b.particles[0].twist);
+            deepest = std::max(deepest, world.penetration_depth(0));
+        }
+        MESSAGE("deepest overlap with the floor: ", deepest * 1e3, " mm");
+        CHECK(deepest < 2e-4);
+        CHECK(std::abs(b.particles[0].pose.position.z() - (floor + peg_half_length)) < 2e-4);
+        CHECK(b.particles[0].twist.norm() < 1e-3);
+    }
+
+    SUBCASE("the wrench limit removes a particle pressed too hard") {
+        const double floor = -0.03;
+        const auto dyn = dynamics<Fixture>(floor);
+        SetPoint sp;
+        sp.pose.position.z() = -0.045;  // 40 mm below contact: ~40 N > 30 N
+        const ParticleBelief b = one_particle(Pose{}, sp);
+        auto ws = dyn.make_workspace();
+        ParticleBelief next;
+        const SegmentOutcome o = dyn.propagate(b, SetPointRamp{Twist::Zero(), 0.5}, next, ws);
+        CHECK(o.removed == 1);
+        CHECK(next.alive_count() == 0);
+        // 20 mm below contact (~20 N at rest) is within the limit.
+        ParticleBelief gentle = b;
+        gentle.set_point.pose.position.z() = -0.025;
+        CHECK(dyn.propagate(gentle, SetPointRamp{Twist::Zero(), 0.5}, next, ws).removed == 0);
+    }
+
+    SUBCASE("locked DoFs stay exactly where they started") {
+        const auto dyn = dynamics<Fixture>(-1.0);
+        SetPoint sp;
+        sp.pose = {Vector3(0.003, 0.004, -0.002), rotation_exp(Vector3(0.01, 0.01, 0.01))};
+        const Pose start{Vector3(0.0, 0.001, 0.0), Eigen::Quaterniond::Identity()};
+        ParticleBelief b = one_particle(start, sp);
+        auto ws = dyn.make_workspace();
+        ParticleBelief next;
+        dyn.propagate(b, SetPointRamp{Twist::Zero(), 0.2}, next, ws);
+        REQUIRE(next.particles[0].alive);
+        const AxisMask free = free_axes(dyn.engine().dof());
+        const Particle& p = next.particles[0];
+        const Vector3 r = rotation_log(p.pose.orientation);
+        for (int a = 0; a < 3; ++a) {
+            if (!free[a]) CHECK(p.pose.position[a] == start.position[a]);
+            if (!free[a + 3]) CHECK(r[a] == 0.0);
+            if (free[a]) CHECK(p.pose.position[a] != start.position[a]);
+        }
+    }
+}

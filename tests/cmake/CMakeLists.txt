@@ -1,0 +1,34 @@
+# Consumer projects, configured, built and run by ctest: one finds an
+# installed aobest (installed first into a fresh prefix in the build tree),
+# one pulls the source tree in with add_subdirectory.
+set(prefix "${CMAKE_CURRENT_BINARY_DIR}/install-prefix")
+
+add_test(NAME consumer.install
+    COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DPREFIX=${prefix}"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/install_fresh.cmake")
+set_tests_properties(consumer.install PROPERTIES FIXTURES_SETUP aobest_installed)
+
+add_test(NAME consumer.find_package
+    COMMAND "${CMAKE_CTEST_COMMAND}"
+        --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/find_package" "${CMAKE_CURRENT_BINARY_DIR}/find_package"
+        --build-generator "${CMAKE_GENERATOR}"
+        --build-options "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=Release"
+        --test-command consumer)
+set_tests_properties(consumer.find_package PROPERTIES
+    FIXTURES_REQUIRED aobest_installed
+    PASS_REGULAR_EXPRESSION "consumer: [0-9]+ iterations")
+
+add_test(NAME consumer.find_package_missing_component
+    COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_SOURCE_DIR}/missing_component"
+        -B "${CMAKE_CURRENT_BINARY_DIR}/missing_component" "-DCMAKE_PREFIX_PATH=${prefix}")
+set_tests_properties(consumer.find_package_missing_component PROPERTIES
+    FIXTURES_REQUIRED aobest_installed
+    PASS_REGULAR_EXPRESSION "component 'warp_drive' is not installed")
+
+add_test(NAME consumer.add_subdirectory
+    COMMAND "${CMAKE_CTEST_COMMAND}"
+        --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/add_subdirectory" "${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory"
+        --build-generator "${CMAKE_GENERATOR}"
+        --build-options "-DAOBEST_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DCMAKE_BUILD_TYPE=Release"
+        --test-command consumer)
+set_tests_properties(consumer.add_subdirectory PROPERTIES PASS_REGULAR_EXPRESSION "consumer: [0-9]+ iterations")

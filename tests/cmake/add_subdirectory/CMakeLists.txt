@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.21)
+project(aobest_add_subdirectory_consumer LANGUAGES CXX)
+set(AOBEST_SOURCE_DIR "" CACHE PATH "aobest's source tree")
+add_subdirectory("${AOBEST_SOURCE_DIR}" aobest)
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE aobest::core)

@@ -1,0 +1,118 @@
+#pragma once
+// Minimal archetypes: the smallest types that model each concept, and copies
+// each missing exactly one requirement. Used by the static checks and the
+// compile-fail tests.
+
+#include "aobest/aobest.hpp"
+
+namespace aobest::archetype {
+
+struct Belief {
+    using projection_type = Eigen::Matrix<double, 2, 1>;
+    [[nodiscard]] std::size_t particle_count() const { return 1; }
+    [[nodiscard]] std::size_t alive_count() const { return 1; }
+    [[nodiscard]] projection_type projection() const { return projection_type::Zero(); }
+};
+
+struct BeliefWithoutProjection {
+    using projection_type = Eigen::Matrix<double, 2, 1>;
+    [[nodiscard]] std::size_t particle_count() const { return 1; }
+    [[nodiscard]] std::size_t alive_count() const { return 1; }
+};
+
+struct Control {};
+
+struct Dynamics {
+    using belief_type = Belief;
+    using control_type = Control;
+    struct workspace_type {};
+    [[nodiscard]] workspace_type make_workspace() const { return {}; }
+    SegmentOutcome propagate(const Belief&, const Control&, Belief&, workspace_type&) const { return {}; }
+    [[nodiscard]] double time_step() const { return 0.001; }
+    [[nodiscard]] double duration(const Control&) const { return 0.1; }
+};
+
+/// Everything of `Dynamics` but `propagate`.
+struct DynamicsWithoutPropagate {
+    using belief_type = Belief;
+    using control_type = Control;
+    struct workspace_type {};
+    [[nodiscard]] workspace_type make_workspace() const { return {}; }
+    [[nodiscard]] double time_step() const { return 0.001; }
+    [[nodiscard]] double duration(const Control&) const { return 0.1; }
+};
+
+/// `propagate` returning the wrong type.
+struct DynamicsWithWrongPropagate : Dynamics {
+    double propagate(const Belief&, const Control&, Belief&, workspace_type&) const { return 0.0; }
+};
+
+struct Goal {
+    [[nodiscard]] bool contains(const Belief&) const { return false; }
+};
+
+struct Sampler {
+    [[nodiscard]] Control sample(const Belief&, Rng&) const { return {}; }
+};
+
+struct SamplerReturningWrongControl {
+    [[nodiscard]] int sample(const Belief&, Rng&) const { return 0; }
+};
+
+struct Cells {
+    void insert(std::size_t, const Belief::projection_type&, double) {}
+    [[nodiscard]] std::size_t sample(Rng&) const { return 0; }
+    void clear() {}
+    void set_cost_cell_size(double) {}
+    [[nodiscard]] std::size_t node_count() const { return 0; }
+    [[nodiscard]] std::size_t cell_count() const { return 0; }
+};
+
+struct CellsWithoutCostAxis {
+    void insert(std::size_t, const Belief::projection_type&, double) {}
+    [[nodiscard]] std::size_t sample(Rng&) const { return 0; }
+    void clear() {}
+    [[nodiscard]] std::size_t node_count() const { return 0; }
+    [[nodiscard]] std::size_t cell_count() const { return 0; }
+};
+
+struct Sample {};
+
+struct Cost {
+    [[nodiscard]] double particle_rate(const Sample&) const { return 0.0; }
+    [[nodiscard]] double time_rate() const { return 1.0; }
+};
+
+struct CostWithoutTimeRate {
+    [[nodiscard]] double particle_rate(const Sample&) const { return 0.0; }
+};
+
+struct World {
+    void reset_body(std::size_t, const Pose&, const Twist&) {}
+    [[nodiscard]] Pose body_pose(std::size_t) const { return {}; }
+    [[nodiscard]] Twist body_twist(std::size_t) const { return Twist::Zero(); }
+    void apply_wrench(std::size_t, const Wrench&) {}
+    void set_enabled(std::size_t, bool) {}
+    void step() {}
+    [[nodiscard]] double penetration_depth(std::size_t) const { return 0.0; }
+};
+
+struct WorldWithoutStep {
+    void reset_body(std::size_t, const Pose&, const Twist&) {}
+    [[nodiscard]] Pose body_pose(std::size_t) const { return {}; }
+    [[nodiscard]] Twist body_twist(std::size_t) const { return Twist::Zero(); }
+    void apply_wrench(std::size_t, const Wrench&) {}
+    void set_enabled(std::size_t, bool) {}
+    [[nodiscard]] double penetration_depth(std::size_t) const { return 0.0; }
+};
+
+template <class W>
+struct EngineOf {
+    using world_type = W;
+    [[nodiscard]] W make_world(std::size_t) const { return {}; }
+    [[nodiscard]] double time_step() const { return 0.001; }
+    [[nodiscard]] RigidInertia body_inertia() const { return {}; }
+    [[nodiscard]] DofProjection dof() const { return DofProjection::spatial6; }
+};
+
+}  // namespace aobest::archetype

@@ -1,0 +1,52 @@
+// Compile-time checks: every shipped type models its concept, and archetypes
+// missing one requirement do not. This file passing to compile is the test;
+// the test case below only makes the run visible in ctest.
+#include "static/archetypes.hpp"
+
+#include <doctest/doctest.h>
+
+namespace {
+
+using namespace aobest;
+namespace at = aobest::archetype;
+
+using AnalyticDynamics = AssemblyDynamics<analytic::PlanarBoxEngine>;
+
+// Shipped types.
+static_assert(Belief<ParticleBelief>);
+static_assert(ContactEngine<analytic::PlanarBoxEngine>);
+static_assert(DynamicsBackend<AnalyticDynamics>);
+static_assert(CostFunction<SpringWork, ImpedanceSample>);
+static_assert(GoalRegion<ParticleGoalBall, ParticleBelief>);
+static_assert(ControlSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
+static_assert(CellMap<GridCellMap6, ParticleBelief::projection_type>);
+static_assert(FeasiblePlanner<AssemblyBest<AnalyticDynamics>>);
+
+// Archetypes that model the concepts.
+static_assert(Belief<at::Belief>);
+static_assert(DynamicsBackend<at::Dynamics>);
+static_assert(GoalRegion<at::Goal, at::Belief>);
+static_assert(ControlSampler<at::Sampler, at::Belief, at::Control>);
+static_assert(CellMap<at::Cells, at::Belief::projection_type>);
+static_assert(CostFunction<at::Cost, at::Sample>);
+static_assert(ContactEngine<at::EngineOf<at::World>>);
+static_assert(FeasiblePlanner<Best<at::Dynamics, at::Goal, at::Sampler, at::Cells>>);
+
+// Archetypes missing one requirement.
+static_assert(!Belief<at::BeliefWithoutProjection>);
+static_assert(!DynamicsBackend<at::DynamicsWithoutPropagate>);
+static_assert(!DynamicsBackend<at::DynamicsWithWrongPropagate>);
+static_assert(!ControlSampler<at::SamplerReturningWrongControl, at::Belief, at::Control>);
+static_assert(!CellMap<at::CellsWithoutCostAxis, at::Belief::projection_type>);
+static_assert(!CostFunction<at::CostWithoutTimeRate, at::Sample>);
+static_assert(!ContactEngine<at::EngineOf<at::WorldWithoutStep>>);
+static_assert(!GoalRegion<at::Sampler, at::Belief>);
+// A cost of the wrong sample type.
+static_assert(!CostFunction<SpringWork, at::Sample>);
+// Shipped types are not models of each other's concepts.
+static_assert(!DynamicsBackend<analytic::PlanarBoxEngine>);
+static_assert(!ContactEngine<AnalyticDynamics>);
+
+}  // namespace
+
+TEST_CASE("concept checks compiled") { CHECK(true); }

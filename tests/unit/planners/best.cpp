@@ -1,0 +1,116 @@
+#include "support/analytic_fixtures.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cstring>
+
+using namespace aobest;
+using namespace aobest::test;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+template <class Plan>
+bool same_plan(const Plan& a, const Plan& b) {
+    if (a.controls.size() != b.controls.size() || !same_bits(a.cost, b.cost)) return false;
+    for (std::size_t i = 0; i < a.controls.size(); ++i) {
+        if (a.controls[i].end_twist != b.controls[i].end_twist ||
+            !same_bits(a.controls[i].duration_s, b.controls[i].duration_s))
+            return false;
+        if (!bitwise_equal(a.beliefs[i + 1], b.beliefs[i + 1])) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("B-EST reaches the goal and returns a valid trajectory") {
+    const FreeSpaceTask fs;
+    auto planner = fs.planner(1);
+    Termination stop = Termination::after_iterations(20000);
+    const auto plan = planner.plan(stop);
+    REQUIRE(plan.solved());
+    REQUIRE(plan.beliefs.size() == plan.controls.size() + 1);
+    REQUIRE(plan.durations_s.size() == plan.controls.size());
+    CHECK(ParticleGoalBall(fs.task.goal).contains(plan.beliefs.back()));
+    CHECK_FALSE(ParticleGoalBall(fs.task.goal).contains(plan.beliefs.front()));
+    CHECK(plan.cost > 0.0);
+    CHECK(plan.cost >= plan.duration_s() * fs.dynamics.cost().time_rate() * (1 - 1e-12));
+    for (const auto& b : plan.beliefs) CHECK(b.alive_count() == 4);
+    CHECK(plan.nodes == planner.node_count());
+    CHECK(plan.iterations == planner.iterations());
+}
+
+TEST_CASE("one seed gives one tree, one plan and one cost; another seed another") {
+    const FreeSpaceTask fs;
+    auto a = fs.planner(7);
+    auto b = fs.planner(7);
+    auto c = fs.planner(8);
+    Termination sa = Termination::after_iterations(20000), sb = sa, sc = sa;
+    const auto pa = a.plan(sa);
+    const auto pb = b.plan(sb);
+    const auto pc = c.plan(sc);
+    REQUIRE(pa.solved());
+    CHECK(a.node_count() == b.node_count());
+    CHECK(pa.iterations == pb.iterations);
+    CHECK(same_plan(pa, pb));
+    CHECK_FALSE(same_plan(pa, pc));
+}
+
+TEST_CASE("a plan replays to its stored beliefs bit for bit") {
+    const FreeSpaceTask fs;
+    auto planner = fs.planner(3);
+    Termination stop = Termination::after_iterations(20000);
+    const auto plan = planner.plan(stop);
+    REQUIRE(plan.solved());
+    auto ws = fs.dynamics.make_workspace();
+    const auto replayed = replay(fs.dynamics, plan.beliefs.front(), plan.controls, ws);
+    REQUIRE(replayed.beliefs.size() == plan.beliefs.size());
+    for (std::size_t i = 0; i < plan.beliefs.size(); ++i) CHECK(bitwise_equal(replayed.beliefs[i], plan.beliefs[i]));
+    CHECK(same_bits(replayed.cost, plan.cost));
+}
+
+TEST_CASE("the plan does not depend on the number of threads") {
+    const FreeSpaceTask one(1);
+    const FreeSpaceTask two(2);
+    auto a = one.planner(5, 6);
+    auto b = two.planner(5, 6);
+    Termination sa = Termination::after_iterations(20000), sb = sa;
+    const auto pa = a.plan(sa);
+    const auto pb = b.plan(sb);
+    REQUIRE(pa.solved());
+    CHECK(a.node_count() == b.node_count());
+    CHECK(same_plan(pa, pb));
+}
+
+TEST_CASE("the cost bound makes isValid reject every expansion at or over it") {
+    const FreeSpaceTask fs;
+    auto planner = fs.planner(2);
+    Termination stop = Termination::after_iterations(300);
+    const double bound = 0.004;
+    const auto plan = planner.plan(stop, bound);
+    CHECK_FALSE(plan.solved());
+    CHECK(plan.status == PlanStatus::budget_exhausted);
+    for (const auto& node : planner.tree().nodes()) CHECK(node.cost < bound);
+}
+
+TEST_CASE("pruning and restarting keep the root and the tree consistent") {
+    const FreeSpaceTask fs;
+    auto planner = fs.planner(4);
+    Termination stop = Termination::after_iterations(3000);
+    const auto plan = planner.plan(stop);
+    REQUIRE(plan.solved());
+    planner.prune_above(0.5 * plan.cost);
+    REQUIRE(planner.node_count() >= 1);
+    const auto& nodes = planner.tree().nodes();
+    for (std::size_t i = 1; i < nodes.size(); ++i) {
+        CHECK(nodes[i].cost < 0.5 * plan.cost);
+        CHECK(nodes[i].parent < i);
+        CHECK(nodes[nodes[i].parent].cost <= nodes[i].cost);
+    }
+    CHECK(planner.cells().node_count() == planner.node_count());
+    planner.restart();
+    CHECK(planner.node_count() == 1);
+    CHECK(bitwise_equal(planner.tree()[0].belief, planner.start()));
+}
