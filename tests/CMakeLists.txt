@@ -13,6 +13,10 @@ function(aobest_add_test_executable name)
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
         target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
     endif()
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        # GCC 12 reports std::string concatenation as overlapping memcpy (GCC bug 105329).
+        target_compile_options(${name} PRIVATE -Wno-restrict)
+    endif()
     doctest_discover_tests(${name})
 endfunction()
 

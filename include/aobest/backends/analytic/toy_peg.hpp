@@ -55,16 +55,18 @@ struct ToyPeg {
     task.goal.rotation_length_m = 0.02;
     task.goal.fraction = 0.9;
     task.planner.min_surviving_fraction = 0.9;
-    task.assembly.bounds.min_position_m = Vector3(-0.03, -1.0, -0.03);
-    task.assembly.bounds.max_position_m = Vector3(0.03, 1.0, 0.06);
-    task.assembly.bounds.max_rotation_rad = 0.3;
+    // The set point stays within 25 mm of the hole's axis, between 30 mm
+    // below the surface and 35 mm above the start, tilted at most 0.2 rad.
+    task.assembly.bounds.min_position_m = Vector3(-0.025, -1.0, -0.03);
+    task.assembly.bounds.max_position_m = Vector3(0.025, 1.0, 0.06);
+    task.assembly.bounds.max_rotation_rad = 0.2;
     task.sampler.dof = task.dof;
     task.sampler.max_linear_speed_mps = 0.05;
     task.sampler.max_angular_speed_radps = 0.3;
     task.sampler.min_duration_s = 0.05;
-    task.sampler.max_duration_s = 0.5;
+    task.sampler.max_duration_s = 0.8;
     constexpr double inf = std::numeric_limits<double>::infinity();
-    task.cell_size << 0.005, inf, 0.005, inf, 0.05, inf;
+    task.cell_size << 0.005, inf, 0.005, inf, 0.1, inf;
     return toy;
 }
 

@@ -1,0 +1,159 @@
+// aobest-bench: the benchmark harness. Runs Q planning queries of one scene on
+// one backend with EST (one nominal particle), B-EST or AO-B-EST, evaluates
+// each plan by Monte-Carlo rollouts on fresh particles, prints a summary and
+// optionally writes every query to a JSON file.
+//
+//   aobest-bench --scene toy-peg --backend analytic --planner best
+//                --particles 10 --time 30 --queries 20 --rollouts 200 --json best.json
+//
+// Query q plans with seed derive(--seed, q) and evaluates with a seed derived
+// from that, so a query can be rerun alone; `--threads` only changes speed.
+
+#include "cli.hpp"
+#include "json_writer.hpp"
+#include "scenes.hpp"
+#include "terminal_progress.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+namespace {
+
+using namespace aobest::bench;
+
+constexpr const char* usage = R"(usage: aobest-bench [options]
+  --scene NAME          scene to plan (default toy-peg); --list shows them
+  --backend NAME        physics backend (default analytic)
+  --planner KIND        est | best | ao-best (default best); est = one nominal particle
+  --particles N         particles of B-EST and AO-B-EST (default 10)
+  --time S              wall-clock budget per query in seconds (default 10)
+  --queries Q           number of queries (default 10)
+  --rollouts M          Monte-Carlo rollouts per plan, 0 for none (default 200)
+  --seed S              base seed (default 1)
+  --threads T           threads propagating particles (default 1)
+  --tree MODE           AO-B-EST between rounds: reuse | restart (default reuse)
+  --cost-at LIST        also report the median best cost at these times, e.g. 1,10
+  --json FILE           write every query and the summary to FILE
+  --list                list scenes and backends
+  --help                this text
+)";
+
+PlannerKind parse_planner(const std::string& s) {
+    if (s == "est") return PlannerKind::est;
+    if (s == "best") return PlannerKind::best;
+    if (s == "ao-best") return PlannerKind::ao_best;
+    throw UsageError("--planner: value '" + s + "' is not one of est, best, ao-best");
+}
+
+void write_json(const std::string& path, const SceneRunner& runner, const QueryOptions& options,
+                std::uint64_t seed, std::size_t threads, const std::vector<QueryRecord>& records,
+                const Summary& summary, const std::vector<double>& cost_at) {
+    std::ofstream file(path);
+    if (!file) throw UsageError("--json: cannot write '" + path + "'");
+    JsonWriter json(file);
+    json.begin_object();
+    json.field("scene", runner.scene).field("backend", runner.backend);
+    json.field("planner", to_string(options.planner));
+    json.field("particles", options.planner == PlannerKind::est ? std::size_t{1} : options.particles);
+    json.field("time_budget_s", options.time_s).field("rollouts", options.rollouts);
+    json.field("seed", static_cast<std::size_t>(seed)).field("threads", threads);
+    json.field("tree", options.reuse_tree ? "reuse" : "restart");
+    json.key("queries").begin_array();
+    for (const auto& r : records) {
+        json.begin_object();
+        json.field("seed", static_cast<std::size_t>(r.seed)).field("solved", r.solved);
+        json.field("time_to_first_s", r.time_to_first_s).field("cost", r.cost);
+        json.key("cost_history").begin_array();
+        for (const auto& [t, c] : r.cost_history) json.begin_array().value(t).value(c).end_array();
+        json.end_array();
+        json.field("eval_success", r.eval_success);
+        json.field("iterations", r.iterations).field("nodes", r.nodes);
+        json.field("plan_duration_s", r.plan_duration_s).field("segments", r.controls.size());
+        json.end_object();
+    }
+    json.end_array();
+    json.key("summary").begin_object();
+    json.field("queries", summary.queries).field("solve_rate", summary.solve_rate);
+    json.field("median_time_to_first_s", summary.median_time_to_first_s);
+    json.field("median_cost", summary.median_cost);
+    json.field("mean_eval_success", summary.mean_eval_success);
+    json.field("mean_eval_success_all", summary.mean_eval_success_all);
+    json.key("median_cost_at_s").begin_object();
+    for (const double t : cost_at) json.field(aobest::detail::describe(t), median_cost_at(records, t));
+    json.end_object();
+    json.end_object();
+    json.end_object();
+}
+
+int run(int argc, char** argv) {
+    const Arguments args(argc, argv,
+                         {"--scene", "--backend", "--planner", "--particles", "--time", "--queries", "--rollouts",
+                          "--seed", "--threads", "--tree", "--cost-at", "--json"},
+                         {"--list", "--help"});
+    if (args.has("--help")) {
+        std::cout << usage;
+        return 0;
+    }
+    if (args.has("--list")) {
+        for (const auto& e : scene_registry()) std::cout << e.scene << " (backend " << e.backend << ")\n";
+        return 0;
+    }
+    QueryOptions options;
+    options.planner = parse_planner(args.text("--planner", "best"));
+    options.particles = args.count("--particles", 10, 1);
+    options.time_s = args.positive("--time", 10.0);
+    options.rollouts = args.count("--rollouts", 200);
+    const std::string tree = args.text("--tree", "reuse");
+    if (tree != "reuse" && tree != "restart")
+        throw UsageError("--tree: value '" + tree + "' is not one of reuse, restart");
+    options.reuse_tree = tree == "reuse";
+    const std::size_t queries = args.count("--queries", 10, 1);
+    const std::uint64_t seed = args.count("--seed", 1);
+    const std::size_t threads = args.count("--threads", 1, 1);
+    const std::vector<double> cost_at = args.positive_list("--cost-at");
+    const std::string scene = args.text("--scene", "toy-peg");
+    const std::string backend = args.text("--backend", "analytic");
+
+    const auto runner = find_scene(scene, backend, threads);
+    if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");
+
+    const TerminalProgress progress;
+    const std::string label = to_string(options.planner) + " " + scene;
+    std::vector<QueryRecord> records;
+    std::size_t solved = 0;
+    for (std::size_t q = 0; q < queries; ++q) {
+        records.push_back(runner->run(options, aobest::Rng::derive_seed(seed, q),
+                                      progress.line(label, q, queries, solved)));
+        solved += records.back().solved ? 1U : 0U;
+    }
+    progress.clear();
+
+    const Summary summary = summarize(records);
+    std::printf("scene %s, backend %s, planner %s, particles %zu, %zu queries of %.3g s, %zu rollouts per plan\n",
+                scene.c_str(), backend.c_str(), to_string(options.planner).c_str(),
+                options.planner == PlannerKind::est ? std::size_t{1} : options.particles, queries, options.time_s,
+                options.rollouts);
+    std::printf("  solve rate               %.3f\n", summary.solve_rate);
+    std::printf("  median time to first    %8.3f s\n", summary.median_time_to_first_s);
+    std::printf("  median cost             %8.4f\n", summary.median_cost);
+    std::printf("  mean Monte-Carlo success %.3f (unsolved queries as 0: %.3f)\n", summary.mean_eval_success,
+                summary.mean_eval_success_all);
+    for (const double t : cost_at) std::printf("  median best cost at %5.3g s  %8.4f\n", t, median_cost_at(records, t));
+    if (args.has("--json")) write_json(args.text("--json", ""), *runner, options, seed, threads, records, summary, cost_at);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "aobest-bench: %s\n", e.what());
+        return 2;
+    } catch (const aobest::InvalidInput& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    }
+}

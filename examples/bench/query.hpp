@@ -1,0 +1,147 @@
+#pragma once
+// One planning query of the harness: plan with EST, B-EST or AO-B-EST under a
+// wall-clock budget, then evaluate the plan by Monte-Carlo rollouts. Shared by
+// aobest-bench and the demo.
+
+#include <aobest/aobest.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace aobest::bench {
+
+enum class PlannerKind { est, best, ao_best };
+
+[[nodiscard]] inline std::string to_string(PlannerKind kind) {
+    switch (kind) {
+        case PlannerKind::est: return "est";
+        case PlannerKind::best: return "best";
+        case PlannerKind::ao_best: break;
+    }
+    return "ao-best";
+}
+
+struct QueryOptions {
+    PlannerKind planner = PlannerKind::best;
+    std::size_t particles = 10;  ///< ignored by est (one nominal particle)
+    double time_s = 10.0;        ///< wall-clock budget per query
+    std::size_t rollouts = 0;    ///< Monte-Carlo evaluation per plan; 0 = none
+    bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart
+};
+
+struct QueryRecord {
+    std::uint64_t seed = 0;
+    bool solved = false;
+    double time_to_first_s = std::numeric_limits<double>::infinity();
+    double cost = std::numeric_limits<double>::infinity();
+    std::vector<std::pair<double, double>> cost_history;  ///< [t, c] at each improvement
+    double eval_success = std::numeric_limits<double>::quiet_NaN();  ///< NaN when not evaluated
+    std::size_t iterations = 0;
+    std::size_t nodes = 0;
+    double plan_duration_s = 0.0;
+    std::vector<SetPointRamp> controls;
+
+    /// The best cost known at time t of the query (inf before the first solution).
+    [[nodiscard]] double cost_at(double t) const {
+        double c = std::numeric_limits<double>::infinity();
+        for (const auto& [time, cost_then] : cost_history)
+            if (time <= t) c = cost_then;
+        return c;
+    }
+};
+
+using ProgressLine = std::function<void(const Progress&)>;
+
+template <class Dynamics>
+QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const QueryOptions& options,
+                      std::uint64_t seed, const ProgressLine& progress) {
+    const bool nominal = options.planner == PlannerKind::est;
+    auto planner = make_best(dynamics, task, task.start_belief(options.particles, seed, nominal), seed);
+    Termination stop(options.time_s);
+    if (progress) stop.on_progress(progress, 0.2);
+
+    QueryRecord record;
+    record.seed = seed;
+    typename decltype(planner)::plan_type plan;
+    if (options.planner == PlannerKind::ao_best) {
+        auto result = ao_x(planner, stop, AoxParams{.reuse_tree = options.reuse_tree});
+        for (const auto& p : result.cost_history) record.cost_history.emplace_back(p.elapsed_s, p.best_cost);
+        plan = std::move(result.best);
+    } else {
+        plan = planner.plan(stop);
+        if (plan.solved()) record.cost_history.emplace_back(plan.elapsed_s, plan.cost);
+    }
+    record.solved = plan.solved();
+    record.iterations = planner.iterations();
+    record.nodes = planner.node_count();
+    if (!record.solved) return record;
+    record.time_to_first_s = record.cost_history.front().first;
+    record.cost = plan.cost;
+    record.plan_duration_s = plan.duration_s();
+    record.controls = plan.controls;
+    if (options.rollouts > 0) {
+        auto workspace = dynamics.make_workspace();
+        record.eval_success = evaluate_plan(dynamics, plan.controls, task.start_distribution(),
+                                            ParticleGoalBall(task.goal), options.rollouts,
+                                            Rng::derive_seed(seed, 0xE7A1), workspace)
+                                  .success_rate();
+    }
+    return record;
+}
+
+[[nodiscard]] inline double median(std::vector<double> v) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Summary {
+    std::size_t queries = 0;
+    double solve_rate = 0.0;
+    double median_time_to_first_s = std::numeric_limits<double>::quiet_NaN();  ///< over solved queries
+    double median_cost = std::numeric_limits<double>::quiet_NaN();             ///< over solved queries
+    double mean_eval_success = std::numeric_limits<double>::quiet_NaN();       ///< over evaluated plans
+    double mean_eval_success_all = std::numeric_limits<double>::quiet_NaN();   ///< unsolved queries as 0
+};
+
+[[nodiscard]] inline Summary summarize(const std::vector<QueryRecord>& records) {
+    Summary s;
+    s.queries = records.size();
+    std::vector<double> times, costs;
+    double eval_sum = 0.0;
+    std::size_t evaluated = 0, solved = 0;
+    for (const auto& r : records) {
+        if (!r.solved) continue;
+        ++solved;
+        times.push_back(r.time_to_first_s);
+        costs.push_back(r.cost);
+        if (!std::isnan(r.eval_success)) {
+            eval_sum += r.eval_success;
+            ++evaluated;
+        }
+    }
+    if (s.queries > 0) s.solve_rate = static_cast<double>(solved) / static_cast<double>(s.queries);
+    s.median_time_to_first_s = median(times);
+    s.median_cost = median(costs);
+    if (evaluated > 0) {
+        s.mean_eval_success = eval_sum / static_cast<double>(evaluated);
+        if (evaluated == solved) s.mean_eval_success_all = eval_sum / static_cast<double>(s.queries);
+    }
+    return s;
+}
+
+/// Median over queries of the best cost at time t (inf for a query unsolved by then).
+[[nodiscard]] inline double median_cost_at(const std::vector<QueryRecord>& records, double t) {
+    std::vector<double> c;
+    for (const auto& r : records) c.push_back(r.cost_at(t));
+    return median(c);
+}
+
+}  // namespace aobest::bench
