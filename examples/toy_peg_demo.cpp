@@ -64,10 +64,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "aobest-demo: %s\n", e.what());
-        return 2;
-    }
+    return guarded_main("aobest-demo", [&] { return run(argc, argv); });
 }

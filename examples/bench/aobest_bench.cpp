@@ -33,7 +33,8 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
   --seed S              base seed (default 1)
   --threads T           threads propagating particles (default 1)
   --tree MODE           AO-B-EST between rounds: reuse | restart (default reuse)
-  --cost-at LIST        also report the median best cost at these times, e.g. 1,10
+  --cost-at LIST        also report, at these times (e.g. 1,10), the share of queries
+                        solved and their median best cost
   --json FILE           write every query and the summary to FILE
   --list                list scenes and backends
   --help                this text
@@ -48,7 +49,7 @@ PlannerKind parse_planner(const std::string& s) {
 
 void write_json(const std::string& path, const SceneRunner& runner, const QueryOptions& options,
                 std::uint64_t seed, std::size_t threads, const std::vector<QueryRecord>& records,
-                const Summary& summary, const std::vector<double>& cost_at) {
+                const Summary& summary, const std::vector<double>& checkpoints) {
     std::ofstream file(path);
     if (!file) throw UsageError("--json: cannot write '" + path + "'");
     JsonWriter json(file);
@@ -79,8 +80,13 @@ void write_json(const std::string& path, const SceneRunner& runner, const QueryO
     json.field("median_cost", summary.median_cost);
     json.field("mean_eval_success", summary.mean_eval_success);
     json.field("mean_eval_success_all", summary.mean_eval_success_all);
-    json.key("median_cost_at_s").begin_object();
-    for (const double t : cost_at) json.field(aobest::detail::describe(t), median_cost_at(records, t));
+    json.key("cost_at_s").begin_object();
+    for (const double t : checkpoints) {
+        const CostAt c = cost_at(records, t);
+        json.key(aobest::detail::describe(t)).begin_object();
+        json.field("solved_fraction", c.solved_fraction).field("median_cost", c.median_cost);
+        json.end_object();
+    }
     json.end_object();
     json.end_object();
     json.end_object();
@@ -111,7 +117,7 @@ int run(int argc, char** argv) {
     const std::size_t queries = args.count("--queries", 10, 1);
     const std::uint64_t seed = args.count("--seed", 1);
     const std::size_t threads = args.count("--threads", 1, 1);
-    const std::vector<double> cost_at = args.positive_list("--cost-at");
+    const std::vector<double> checkpoints = args.positive_list("--cost-at");
     const std::string scene = args.text("--scene", "toy-peg");
     const std::string backend = args.text("--backend", "analytic");
 
@@ -139,21 +145,17 @@ int run(int argc, char** argv) {
     std::printf("  median cost             %8.4f\n", summary.median_cost);
     std::printf("  mean Monte-Carlo success %.3f (unsolved queries as 0: %.3f)\n", summary.mean_eval_success,
                 summary.mean_eval_success_all);
-    for (const double t : cost_at) std::printf("  median best cost at %5.3g s  %8.4f\n", t, median_cost_at(records, t));
-    if (args.has("--json")) write_json(args.text("--json", ""), *runner, options, seed, threads, records, summary, cost_at);
+    for (const double t : checkpoints) {
+        const CostAt c = cost_at(records, t);
+        std::printf("  at %6.3g s: %5.1f %% solved, median best cost %.4f\n", t, 100.0 * c.solved_fraction,
+                    c.median_cost);
+    }
+    if (args.has("--json")) write_json(args.text("--json", ""), *runner, options, seed, threads, records, summary, checkpoints);
     return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "aobest-bench: %s\n", e.what());
-        return 2;
-    } catch (const aobest::InvalidInput& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return 2;
-    }
+    return guarded_main("aobest-bench", [&] { return run(argc, argv); });
 }

@@ -2,7 +2,10 @@
 // Command-line parsing for the example programs: `--name value` pairs, each
 // flag's value checked as it is read; errors name the flag and the value.
 
+#include <aobest/errors.hpp>
+
 #include <charconv>
+#include <cstdio>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -92,5 +95,19 @@ private:
 
     std::map<std::string, std::string> values_;
 };
+
+/// Runs a program's body, turning usage errors and refused input into a
+/// message on stderr and exit code 2.
+template <class Body>
+int guarded_main(const char* program, Body&& body) {
+    try {
+        return body();
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+    } catch (const aobest::InvalidInput& e) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+    }
+    return 2;
+}
 
 }  // namespace aobest::bench

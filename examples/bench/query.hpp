@@ -137,11 +137,21 @@ struct Summary {
     return s;
 }
 
-/// Median over queries of the best cost at time t (inf for a query unsolved by then).
-[[nodiscard]] inline double median_cost_at(const std::vector<QueryRecord>& records, double t) {
+/// The anytime state of the queries at time t: the share solved by then and
+/// the median best cost among those.
+struct CostAt {
+    double solved_fraction = 0.0;
+    double median_cost = std::numeric_limits<double>::quiet_NaN();
+};
+
+[[nodiscard]] inline CostAt cost_at(const std::vector<QueryRecord>& records, double t) {
     std::vector<double> c;
-    for (const auto& r : records) c.push_back(r.cost_at(t));
-    return median(c);
+    for (const auto& r : records)
+        if (const double cost = r.cost_at(t); std::isfinite(cost)) c.push_back(cost);
+    CostAt out;
+    if (!records.empty()) out.solved_fraction = static_cast<double>(c.size()) / static_cast<double>(records.size());
+    out.median_cost = median(c);
+    return out;
 }
 
 }  // namespace aobest::bench

@@ -77,6 +77,7 @@ public:
         const std::size_t n = start_.particle_count();
         const auto min_alive =
             static_cast<std::size_t>(std::ceil(params_.min_surviving_fraction * static_cast<double>(n) - 1e-9));
+        if (tree_.size() == 1 && cost_bound > 0.0 && goal_.contains(tree_[0].belief)) return extract(0, stop);
         while (!stop.reached(iterations_)) {
             ++iterations_;
             stop.report(iterations_, tree_.size());

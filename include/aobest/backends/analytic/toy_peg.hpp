@@ -53,8 +53,11 @@ struct ToyPeg {
     task.goal.goal.position = Vector3(0.0, 0.0, -hole_depth + 0.5 * peg_length);
     task.goal.radius_m = 0.001;
     task.goal.rotation_length_m = 0.02;
-    task.goal.fraction = 0.9;
-    task.planner.min_surviving_fraction = 0.9;
+    // All N particles must reach the goal and none may break the wrench
+    // limit: a plan only covers the grasps it was made for, so every one of
+    // them counts (with γ = 0.9 the rollout success drops from ~87 % to ~79 %).
+    task.goal.fraction = 1.0;
+    task.planner.min_surviving_fraction = 1.0;
     // The set point stays within 25 mm of the hole's axis, between 30 mm
     // below the surface and 35 mm above the start, tilted at most 0.2 rad.
     task.assembly.bounds.min_position_m = Vector3(-0.025, -1.0, -0.03);
