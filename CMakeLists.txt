@@ -9,6 +9,7 @@ project(aobest
 option(AOBEST_BUILD_TESTS "Build aobest's tests" ${PROJECT_IS_TOP_LEVEL})
 option(AOBEST_BUILD_EXAMPLES "Build aobest's examples, demo and benchmark harness" ${PROJECT_IS_TOP_LEVEL})
 option(AOBEST_INSTALL "Generate aobest's install rules" ${PROJECT_IS_TOP_LEVEL})
+option(AOBEST_WITH_BULLET "Provide aobest::bullet when Bullet (double precision) is found" ON)
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -24,6 +25,19 @@ target_include_directories(aobest_core INTERFACE
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(aobest_core INTERFACE cxx_std_20)
 target_link_libraries(aobest_core INTERFACE Eigen3::Eigen Threads::Threads)
+
+# aobest::bullet: the Bullet backend, over Debian's double-precision Bullet
+# (pkg-config module bullet-float64). Only when it is found.
+if(AOBEST_WITH_BULLET)
+    include(cmake/aobest-bullet.cmake)
+    aobest_find_bullet()
+    if(AOBEST_BULLET_FOUND)
+        add_library(aobest_bullet INTERFACE)
+        add_library(aobest::bullet ALIAS aobest_bullet)
+        set_target_properties(aobest_bullet PROPERTIES EXPORT_NAME bullet)
+        target_link_libraries(aobest_bullet INTERFACE aobest_core PkgConfig::AOBEST_BULLET)
+    endif()
+endif()
 
 if(AOBEST_INSTALL)
     include(cmake/aobest-install.cmake)

@@ -14,6 +14,18 @@ install(EXPORT aobest-core-targets
     FILE aobest-core-targets.cmake
     DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
 
+if(TARGET aobest_bullet)
+    install(TARGETS aobest_bullet EXPORT aobest-bullet-targets)
+    install(EXPORT aobest-bullet-targets
+        NAMESPACE aobest::
+        FILE aobest-bullet-targets.cmake
+        DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
+    install(FILES
+        "${PROJECT_SOURCE_DIR}/cmake/aobest-bullet.cmake"
+        "${PROJECT_SOURCE_DIR}/cmake/aobest-bullet-config.cmake"
+        DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
+endif()
+
 configure_package_config_file(
     "${PROJECT_SOURCE_DIR}/cmake/aobest-config.cmake.in"
     "${PROJECT_BINARY_DIR}/aobest-config.cmake"

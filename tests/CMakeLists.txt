@@ -41,5 +41,10 @@ aobest_add_test_executable(aobest-analytic-tests
     backends/analytic/conformance.cpp
     backends/analytic/toy_peg.cpp)
 
+if(TARGET aobest::bullet)
+    aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp)
+    target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
+endif()
+
 add_subdirectory(static/compile_fail)
 add_subdirectory(cmake)

@@ -1,0 +1,286 @@
+#pragma once
+// The Bullet backend (Debian's Bullet 3.24, double precision). Models
+// `ContactEngine`.
+//
+// One Bullet world per `make_world(n)`: the static environment plus n copies
+// of the object, in collision groups that meet the environment only. Facts
+// this relies on (shared/ENGINE_NOTES.md, re-measured by the conformance
+// suite):
+//  - `stepSimulation(h, 0)` takes exactly one step of h;
+//  - with `m_deterministicOverlappingPairs` each body's result is the same as
+//    if it were alone in the world;
+//  - a restore is bit-repeatable once velocities, the centre-of-mass
+//    transform and the forces are set and the body's cached contact pairs are
+//    cleaned from the broadphase;
+//  - `setLinearFactor` / `setAngularFactor` hold locked DoFs exactly.
+// Double precision: the beliefs are doubles, and millimetre clearances over
+// metre-scale coordinates keep their digits; ENGINE_NOTES measured float at
+// ~2.5 M particle-steps/s, our benchmark measures double.
+//
+// Build: link `aobest::bullet` (it adds Bullet's double-precision libraries
+// and -DBT_USE_DOUBLE_PRECISION).
+
+#include "aobest/concepts/contact_engine.hpp"
+#include "aobest/errors.hpp"
+#include "aobest/geometry/dof.hpp"
+#include "aobest/geometry/pose.hpp"
+
+#include <btBulletCollisionCommon.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#ifndef BT_USE_DOUBLE_PRECISION
+#error "aobest's Bullet backend needs Bullet's double precision build: link aobest::bullet"
+#endif
+
+namespace aobest::bullet {
+
+/// A box: `half_extents` (m) around `pose` (in the object frame for parts of
+/// the object, in the world for the environment).
+struct Box {
+    Pose pose;
+    Vector3 half_extents = Vector3::Zero();
+};
+
+struct ContactParams {
+    double margin_m = 1e-4;           ///< collision margin (Bullet's default of 4 cm breaks mm parts)
+    double object_friction = 0.3;     ///< Bullet multiplies both bodies' values ...
+    double environment_friction = 1.0;  ///< ... so μ = 0.3 by default
+    int solver_iterations = 10;
+};
+
+struct BulletScene {
+    std::vector<Box> object;          ///< the moving part, boxes in its CoM frame (compound if several)
+    RigidInertia inertia;             ///< driven body: part plus robot's apparent inertia
+    std::vector<Box> environment;     ///< the static geometry, not empty
+    DofProjection dof = DofProjection::spatial6;
+    double time_step_s = 1e-3;
+    ContactParams contact;
+
+    void validate() const {
+        auto check_boxes = [](const std::vector<Box>& boxes, const std::string& name) {
+            if (boxes.empty()) detail::refuse(name, "[]", "must hold at least one box");
+            for (std::size_t i = 0; i < boxes.size(); ++i) {
+                const std::string f = name + "[" + std::to_string(i) + "]";
+                require_finite_entries(f + ".pose.position", boxes[i].pose.position);
+                require_finite_entries(f + ".pose.orientation", boxes[i].pose.orientation.coeffs());
+                for (int a = 0; a < 3; ++a)
+                    require_positive(f + ".half_extents[" + std::to_string(a) + "]", boxes[i].half_extents[a]);
+            }
+        };
+        check_boxes(object, "scene.object");
+        check_boxes(environment, "scene.environment");
+        require_positive("scene.inertia.mass_kg", inertia.mass_kg);
+        for (int a = 0; a < 3; ++a)
+            require_positive("scene.inertia.principal_inertia_kgm2[" + std::to_string(a) + "]",
+                             inertia.principal_inertia_kgm2[a]);
+        require_positive("scene.time_step_s", time_step_s);
+        require_positive("scene.contact.margin_m", contact.margin_m);
+        require_non_negative("scene.contact.object_friction", contact.object_friction);
+        require_non_negative("scene.contact.environment_friction", contact.environment_friction);
+        if (contact.solver_iterations < 1)
+            detail::refuse("scene.contact.solver_iterations", std::to_string(contact.solver_iterations),
+                           "must be at least 1");
+    }
+};
+
+namespace internal {
+
+inline btVector3 to_bt(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
+inline Vector3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+inline btTransform to_bt(const Pose& p) {
+    const auto& q = p.orientation;
+    return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), to_bt(p.position));
+}
+
+/// The shape of a list of boxes: one box at the identity directly (the
+/// fastest collision pairs), anything else as a compound whose children
+/// `children` keeps alive.
+inline std::unique_ptr<btCollisionShape> make_shape(const std::vector<Box>& boxes, double margin,
+                                                    std::vector<std::unique_ptr<btCollisionShape>>& children) {
+    auto box_shape = [&](const Box& b) {
+        auto s = std::make_unique<btBoxShape>(to_bt(b.half_extents));
+        s->setMargin(margin);
+        return s;
+    };
+    const bool at_identity = boxes.size() == 1 && boxes[0].pose.position.isZero(0.0) &&
+                             boxes[0].pose.orientation.coeffs() == Eigen::Quaterniond::Identity().coeffs();
+    if (at_identity) return box_shape(boxes[0]);
+    auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(boxes.size()));
+    for (const Box& b : boxes) {
+        children.push_back(box_shape(b));
+        compound->addChildShape(to_bt(b.pose), children.back().get());
+    }
+    compound->setMargin(margin);
+    return compound;
+}
+
+constexpr int environment_group = 1;
+constexpr int object_group = 2;
+
+}  // namespace internal
+
+class BulletWorld {
+public:
+    BulletWorld(std::shared_ptr<const BulletScene> scene, std::size_t bodies) : scene_(std::move(scene)) {
+        const BulletScene& s = *scene_;
+        configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
+        dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
+        broadphase_ = std::make_unique<btDbvtBroadphase>();
+        solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+        world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                           configuration_.get());
+        world_->setGravity(btVector3(0, 0, 0));
+        world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
+        world_->getSolverInfo().m_numIterations = s.contact.solver_iterations;
+
+        environment_shape_ = internal::make_shape(s.environment, s.contact.margin_m, children_);
+        btRigidBody::btRigidBodyConstructionInfo env_info(0.0, nullptr, environment_shape_.get());
+        env_info.m_friction = s.contact.environment_friction;
+        environment_ = std::make_unique<btRigidBody>(env_info);
+        world_->addRigidBody(environment_.get(), internal::environment_group, internal::object_group);
+
+        object_shape_ = internal::make_shape(s.object, s.contact.margin_m, children_);
+        const AxisMask free = free_axes(s.dof);
+        bodies_.reserve(bodies);
+        for (std::size_t k = 0; k < bodies; ++k) {
+            btRigidBody::btRigidBodyConstructionInfo info(s.inertia.mass_kg, nullptr, object_shape_.get(),
+                                                          internal::to_bt(s.inertia.principal_inertia_kgm2));
+            info.m_friction = s.contact.object_friction;
+            info.m_linearDamping = 0.0;
+            info.m_angularDamping = 0.0;
+            auto body = std::make_unique<btRigidBody>(info);
+            body->setActivationState(DISABLE_DEACTIVATION);
+            // No gyroscopic term: for the part on the robot the controller,
+            // not free-body precession, sets the rotation.
+            body->setFlags(0);
+            body->setLinearFactor(btVector3(free[0], free[1], free[2]));
+            body->setAngularFactor(btVector3(free[3], free[4], free[5]));
+            bodies_.push_back(Body{std::move(body), false});
+        }
+    }
+
+    BulletWorld(BulletWorld&&) noexcept = default;
+    BulletWorld& operator=(BulletWorld&&) noexcept = default;
+
+    ~BulletWorld() {
+        if (!world_) return;  // moved from
+        for (auto& b : bodies_)
+            if (b.in_world) world_->removeRigidBody(b.body.get());
+        world_->removeRigidBody(environment_.get());
+    }
+
+    void reset_body(std::size_t k, const Pose& pose, const Twist& twist) {
+        btRigidBody& body = *bodies_[k].body;
+        body.setLinearVelocity(internal::to_bt(twist.head<3>()));
+        body.setAngularVelocity(internal::to_bt(twist.tail<3>()));
+        body.setCenterOfMassTransform(internal::to_bt(pose));
+        body.clearForces();
+        bodies_[k].wrench.setZero();
+        if (bodies_[k].in_world)
+            broadphase_->getOverlappingPairCache()->cleanProxyFromPairs(body.getBroadphaseHandle(), dispatcher_.get());
+    }
+
+    [[nodiscard]] Pose body_pose(std::size_t k) const {
+        const btTransform& t = bodies_[k].body->getCenterOfMassTransform();
+        const btQuaternion q = t.getRotation();
+        return {internal::from_bt(t.getOrigin()), Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z())};
+    }
+
+    [[nodiscard]] Twist body_twist(std::size_t k) const {
+        const btRigidBody& body = *bodies_[k].body;
+        Twist t;
+        t << internal::from_bt(body.getLinearVelocity()), internal::from_bt(body.getAngularVelocity());
+        return t;
+    }
+
+    /// Held for the next step. Applied as the velocity change it causes over
+    /// the step (what Bullet's force integration would do) with the locked
+    /// components masked: Bullet multiplies a torque by the angular factor
+    /// before the world-frame inverse inertia, which lets a tilted body leak
+    /// ~1e-11 rad/s into a locked spin.
+    void apply_wrench(std::size_t k, const Wrench& w) { bodies_[k].wrench = w; }
+
+    void set_enabled(std::size_t k, bool enabled) {
+        Body& b = bodies_[k];
+        if (b.in_world == enabled) return;
+        if (enabled)
+            world_->addRigidBody(b.body.get(), internal::object_group, internal::environment_group);
+        else
+            world_->removeRigidBody(b.body.get());
+        b.in_world = enabled;
+    }
+
+    void step() {
+        const double h = scene_->time_step_s;
+        const double inverse_mass = 1.0 / scene_->inertia.mass_kg;
+        for (Body& b : bodies_) {
+            if (!b.in_world) continue;
+            btRigidBody& body = *b.body;
+            const btVector3 dv = internal::to_bt(b.wrench.head<3>()) * (h * inverse_mass);
+            const btVector3 dw = body.getInvInertiaTensorWorld() * internal::to_bt(b.wrench.tail<3>()) * h;
+            body.setLinearVelocity(body.getLinearVelocity() + dv * body.getLinearFactor());
+            body.setAngularVelocity(body.getAngularVelocity() + dw * body.getAngularFactor());
+            b.wrench.setZero();
+        }
+        world_->stepSimulation(h, 0, h);
+    }
+
+    [[nodiscard]] double penetration_depth(std::size_t k) const {
+        struct Deepest : btCollisionWorld::ContactResultCallback {
+            double depth = 0.0;
+            btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
+                                     const btCollisionObjectWrapper*, int, int) override {
+                depth = std::max(depth, static_cast<double>(-point.getDistance()));
+                return 0;
+            }
+        } deepest;
+        world_->contactPairTest(bodies_[k].body.get(), environment_.get(), deepest);
+        return deepest.depth;
+    }
+
+private:
+    struct Body {
+        std::unique_ptr<btRigidBody> body;
+        bool in_world = false;
+        Wrench wrench = Wrench::Zero();
+    };
+
+    std::shared_ptr<const BulletScene> scene_;
+    std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
+    std::unique_ptr<btCollisionDispatcher> dispatcher_;
+    std::unique_ptr<btBroadphaseInterface> broadphase_;
+    std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+    std::unique_ptr<btDiscreteDynamicsWorld> world_;
+    std::vector<std::unique_ptr<btCollisionShape>> children_;
+    std::unique_ptr<btCollisionShape> environment_shape_;
+    std::unique_ptr<btCollisionShape> object_shape_;
+    std::unique_ptr<btRigidBody> environment_;
+    std::vector<Body> bodies_;
+};
+
+class BulletEngine {
+public:
+    using world_type = BulletWorld;
+
+    explicit BulletEngine(BulletScene scene) {
+        scene.validate();
+        scene_ = std::make_shared<const BulletScene>(std::move(scene));
+    }
+
+    [[nodiscard]] BulletWorld make_world(std::size_t bodies) const { return {scene_, bodies}; }
+    [[nodiscard]] double time_step() const noexcept { return scene_->time_step_s; }
+    [[nodiscard]] RigidInertia body_inertia() const noexcept { return scene_->inertia; }
+    [[nodiscard]] DofProjection dof() const noexcept { return scene_->dof; }
+    [[nodiscard]] const BulletScene& scene() const noexcept { return *scene_; }
+
+private:
+    std::shared_ptr<const BulletScene> scene_;
+};
+
+}  // namespace aobest::bullet

@@ -1,0 +1,34 @@
+#include "backends/conformance.hpp"
+
+#include "aobest/backends/bullet/bullet_engine.hpp"
+
+namespace {
+
+using aobest::bullet::BulletEngine;
+
+static_assert(aobest::ContactEngine<BulletEngine>);
+static_assert(aobest::DynamicsBackend<aobest::AssemblyDynamics<BulletEngine>>);
+
+template <aobest::DofProjection Dof>
+struct BulletFixture {
+    using engine_type = BulletEngine;
+
+    static engine_type engine(double floor_top_m) {
+        using namespace aobest;
+        bullet::BulletScene scene;
+        scene.object = {{Pose{}, Vector3(0.005, 0.005, conformance::peg_half_length)}};
+        scene.inertia = driven_body(solid_box(0.1, Vector3(0.01, 0.01, 0.05)), ApparentInertia{});
+        scene.environment = {{Pose{Vector3(0.0, 0.0, floor_top_m - 0.05), Eigen::Quaterniond::Identity()},
+                              Vector3(0.5, 0.5, 0.05)}};
+        scene.dof = Dof;
+        return engine_type(scene);
+    }
+};
+
+using Planar = BulletFixture<aobest::DofProjection::planar3>;
+using Spatial5 = BulletFixture<aobest::DofProjection::spatial5>;
+using Spatial6 = BulletFixture<aobest::DofProjection::spatial6>;
+
+}  // namespace
+
+TEST_CASE_TEMPLATE_APPLY(aobest_conformance, std::tuple<Planar, Spatial5, Spatial6>);
