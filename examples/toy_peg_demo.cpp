@@ -5,7 +5,7 @@
 // time. Robust plans come from the particles: EST's plans only work for the
 // grasp they assumed.
 //
-//   aobest-demo [--queries 5] [--time 10] [--rollouts 200] [--seed 1] [--threads 2]
+//   aobest-demo [--queries 5] [--time 15] [--rollouts 200] [--seed 1] [--threads 2]
 
 #include "cli.hpp"
 #include "scenes.hpp"
@@ -26,7 +26,7 @@ struct Row {
 int run(int argc, char** argv) {
     const Arguments args(argc, argv, {"--queries", "--time", "--rollouts", "--seed", "--threads"}, {});
     const std::size_t queries = args.count("--queries", 5, 1);
-    const double time_s = args.positive("--time", 10.0);
+    const double time_s = args.positive("--time", 15.0);
     const std::size_t rollouts = args.count("--rollouts", 200, 1);
     const std::uint64_t seed = args.count("--seed", 1);
     const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1);
