@@ -9,4 +9,8 @@ function(aobest_add_example name)
 endfunction()
 
 aobest_add_example(aobest-bench bench/aobest_bench.cpp)
+if(TARGET aobest::bullet)
+    target_link_libraries(aobest-bench PRIVATE aobest::bullet)
+    target_compile_definitions(aobest-bench PRIVATE AOBEST_BENCH_WITH_BULLET)
+endif()
 aobest_add_example(aobest-demo toy_peg_demo.cpp)

@@ -33,7 +33,9 @@ aobest_add_test_executable(aobest-unit-tests
     unit/models/bad_input.cpp
     unit/planners/search_tree.cpp
     unit/planners/best.cpp
-    unit/planners/ao_x.cpp)
+    unit/planners/ao_x.cpp
+    unit/io/json.cpp
+    unit/io/trajectory_export.cpp)
 
 aobest_add_test_executable(aobest-static-tests static/concepts.cpp)
 

@@ -1,10 +1,14 @@
 #pragma once
 // The harness's scene registry: a scene name and a backend name give a
-// query runner. Later backends add their scenes here.
+// query runner. Backends found at configure time add their scenes
+// (AOBEST_BENCH_WITH_BULLET is set by examples/CMakeLists.txt).
 
 #include "query.hpp"
 
 #include <aobest/aobest.hpp>
+#ifdef AOBEST_BENCH_WITH_BULLET
+#include <aobest/backends/bullet/peg.hpp>
+#endif
 
 #include <functional>
 #include <memory>
@@ -38,6 +42,15 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     return runner;
 }
 
+#ifdef AOBEST_BENCH_WITH_BULLET
+inline SceneRunner bullet_peg(DofProjection dof, std::size_t threads) {
+    bullet::PegProblem peg = bullet::peg(dof);
+    peg.task.assembly.threads = threads;
+    return make_runner(peg.task.name, "bullet", peg.task,
+                       AssemblyDynamics<bullet::BulletEngine>(bullet::BulletEngine(peg.scene), peg.task.assembly));
+}
+#endif
+
 [[nodiscard]] inline const std::vector<SceneEntry>& scene_registry() {
     static const std::vector<SceneEntry> entries{
         {"toy-peg", "analytic",
@@ -48,6 +61,10 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
                                 AssemblyDynamics<analytic::PlanarBoxEngine>(analytic::PlanarBoxEngine(toy.scene),
                                                                             toy.task.assembly));
          }},
+#ifdef AOBEST_BENCH_WITH_BULLET
+        {"peg-3d", "bullet", [](std::size_t threads) { return bullet_peg(DofProjection::planar3, threads); }},
+        {"peg-5d", "bullet", [](std::size_t threads) { return bullet_peg(DofProjection::spatial5, threads); }},
+#endif
     };
     return entries;
 }

@@ -8,8 +8,6 @@
 #include <charconv>
 #include <cstddef>
 #include <fstream>
-#include <map>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <string_view>

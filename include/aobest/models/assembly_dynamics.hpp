@@ -4,9 +4,7 @@
 // `ParticleBelief` with `SetPointRamp` controls (the `integrate` step of
 // Algorithm 1):
 //
-//  1. the set point follows the ramp: its twist is linear in time, its pose
-//     the exact integral of that twist per step (trapezoidal, exact for a
-//     linear velocity; rotations composed on the left in world coordinates);
+//  1. the set point follows the ramp (`ramp_set_points`);
 //  2. each particle gets -h of Eq. 6 through its own grasp (impedance.hpp);
 //  3. a particle is removed at the first instant (knots included) where h
 //     exceeds the wrench limit, or its state stops being finite;
@@ -136,7 +134,7 @@ public:
         const std::size_t steps = steps_of(control.duration_s);
         const std::size_t n = from.particle_count();
         to = from;
-        fill_set_points(from.set_point, control, steps, ws.set_points_);
+        ramp_set_points(from.set_point, control, steps, engine_.time_step(), ws.set_points_);
         SegmentOutcome outcome;
         for (const SetPoint& sp : ws.set_points_) outcome.in_bounds = outcome.in_bounds && params_.bounds.contains(sp.pose);
         if (!outcome.in_bounds) return outcome;  // invalid: skip the physics
@@ -188,23 +186,6 @@ public:
     }
 
 private:
-    void fill_set_points(const SetPoint& start, const SetPointRamp& control, std::size_t steps,
-                         std::vector<SetPoint>& out) const {
-        const double dt = engine_.time_step();
-        out.resize(steps + 1);
-        out[0] = start;
-        const Twist delta = control.end_twist - start.twist;
-        for (std::size_t k = 1; k <= steps; ++k) {
-            SetPoint& sp = out[k];
-            const SetPoint& prev = out[k - 1];
-            sp.twist = k == steps ? control.end_twist
-                                  : (start.twist + delta * (static_cast<double>(k) / static_cast<double>(steps))).eval();
-            const Twist mid = 0.5 * (prev.twist + sp.twist);
-            sp.pose.position = prev.pose.position + dt * mid.head<3>();
-            sp.pose.orientation = (rotation_exp(dt * mid.tail<3>()) * prev.pose.orientation).normalized();
-        }
-    }
-
     void ensure_worlds(Workspace& ws, std::size_t chunks, std::size_t per_chunk) const {
         if (ws.worlds_.size() >= chunks && ws.bodies_per_world_ >= per_chunk) return;
         const std::size_t bodies = std::max(per_chunk, ws.bodies_per_world_);

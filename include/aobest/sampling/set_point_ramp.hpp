@@ -4,7 +4,11 @@
 // set-point twist to `end_twist`, so the commanded velocity is continuous
 // across knots (a real impedance controller needs no velocity jumps).
 
+#include "aobest/belief/particle_belief.hpp"
 #include "aobest/geometry/pose.hpp"
+
+#include <cstddef>
+#include <vector>
 
 namespace aobest {
 
@@ -12,5 +16,27 @@ struct SetPointRamp {
     Twist end_twist = Twist::Zero();  ///< set-point twist at the end of the segment [m/s; rad/s]
     double duration_s = 0.0;          ///< > 0, a whole multiple of the dynamics' time step
 };
+
+/// The set point at every time step of one ramp: `out[k]` for k = 0 … steps,
+/// `out[0] = start`, time step `dt`. The twist is linear in time; the pose is
+/// its trapezoidal integral per step (exact for the linear velocity; the
+/// rotation increments compose on the left, in world coordinates). This is
+/// THE definition of the commanded motion: the dynamics and the trajectory
+/// export both use it.
+inline void ramp_set_points(const SetPoint& start, const SetPointRamp& control, std::size_t steps, double dt,
+                            std::vector<SetPoint>& out) {
+    out.resize(steps + 1);
+    out[0] = start;
+    const Twist delta = control.end_twist - start.twist;
+    for (std::size_t k = 1; k <= steps; ++k) {
+        SetPoint& sp = out[k];
+        const SetPoint& prev = out[k - 1];
+        sp.twist = k == steps ? control.end_twist
+                              : (start.twist + delta * (static_cast<double>(k) / static_cast<double>(steps))).eval();
+        const Twist mid = 0.5 * (prev.twist + sp.twist);
+        sp.pose.position = prev.pose.position + dt * mid.head<3>();
+        sp.pose.orientation = (rotation_exp(dt * mid.tail<3>()) * prev.pose.orientation).normalized();
+    }
+}
 
 }  // namespace aobest

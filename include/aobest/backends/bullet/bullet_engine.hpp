@@ -139,11 +139,18 @@ public:
         world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
         world_->getSolverInfo().m_numIterations = s.contact.solver_iterations;
 
-        environment_shape_ = internal::make_shape(s.environment, s.contact.margin_m, children_);
-        btRigidBody::btRigidBodyConstructionInfo env_info(0.0, nullptr, environment_shape_.get());
-        env_info.m_friction = s.contact.environment_friction;
-        environment_ = std::make_unique<btRigidBody>(env_info);
-        world_->addRigidBody(environment_.get(), internal::environment_group, internal::object_group);
+        // One static body per environment box: the broadphase culls the
+        // boxes a particle is far from, and each near pair takes Bullet's
+        // box-box algorithm (a single compound measured slower).
+        for (const Box& box : s.environment) {
+            environment_shapes_.push_back(internal::make_shape({Box{Pose{}, box.half_extents}}, s.contact.margin_m,
+                                                               children_));
+            btRigidBody::btRigidBodyConstructionInfo env_info(0.0, nullptr, environment_shapes_.back().get());
+            env_info.m_friction = s.contact.environment_friction;
+            env_info.m_startWorldTransform = internal::to_bt(box.pose);
+            environment_.push_back(std::make_unique<btRigidBody>(env_info));
+            world_->addRigidBody(environment_.back().get(), internal::environment_group, internal::object_group);
+        }
 
         object_shape_ = internal::make_shape(s.object, s.contact.margin_m, children_);
         const AxisMask free = free_axes(s.dof);
@@ -172,7 +179,7 @@ public:
         if (!world_) return;  // moved from
         for (auto& b : bodies_)
             if (b.in_world) world_->removeRigidBody(b.body.get());
-        world_->removeRigidBody(environment_.get());
+        for (auto& e : environment_) world_->removeRigidBody(e.get());
     }
 
     void reset_body(std::size_t k, const Pose& pose, const Twist& twist) {
@@ -240,7 +247,7 @@ public:
                 return 0;
             }
         } deepest;
-        world_->contactPairTest(bodies_[k].body.get(), environment_.get(), deepest);
+        for (const auto& e : environment_) world_->contactPairTest(bodies_[k].body.get(), e.get(), deepest);
         return deepest.depth;
     }
 
@@ -258,9 +265,9 @@ private:
     std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
     std::unique_ptr<btDiscreteDynamicsWorld> world_;
     std::vector<std::unique_ptr<btCollisionShape>> children_;
-    std::unique_ptr<btCollisionShape> environment_shape_;
+    std::vector<std::unique_ptr<btCollisionShape>> environment_shapes_;
     std::unique_ptr<btCollisionShape> object_shape_;
-    std::unique_ptr<btRigidBody> environment_;
+    std::vector<std::unique_ptr<btRigidBody>> environment_;
     std::vector<Body> bodies_;
 };
 
