@@ -21,6 +21,10 @@ static_assert(GoalRegion<ParticleGoalBall, ParticleBelief>);
 static_assert(ControlSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
 static_assert(CellMap<GridCellMap6, ParticleBelief::projection_type>);
 static_assert(FeasiblePlanner<AssemblyBest<AnalyticDynamics>>);
+static_assert(StoppingSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
+static_assert(ApproachableGoal<ParticleGoalBall, ParticleBelief>);
+static_assert(!StoppingSampler<at::Sampler, at::Belief, at::Control>);
+static_assert(!ApproachableGoal<at::Goal, at::Belief>);
 
 // Archetypes that model the concepts.
 static_assert(Belief<at::Belief>);

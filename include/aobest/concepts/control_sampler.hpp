@@ -10,12 +10,21 @@
 #include "aobest/sampling/random.hpp"
 
 #include <concepts>
+#include <vector>
 
 namespace aobest {
 
 template <class S, class B, class U>
 concept ControlSampler = Belief<B> && requires(const S& sampler, const B& belief, Rng& rng) {
     { sampler.sample(belief, rng) } -> std::same_as<U>;
+};
+
+/// Refinement `StoppingSampler`: the sampler can also give the controls that
+/// bring the set point to rest from `belief` and let the particles settle.
+/// B-EST tries them from nodes near the goal (see `ApproachableGoal`).
+template <class S, class B, class U>
+concept StoppingSampler = ControlSampler<S, B, U> && requires(const S& sampler, const B& belief) {
+    { sampler.stop_controls(belief) } -> std::same_as<std::vector<U>>;
 };
 
 }  // namespace aobest

@@ -17,4 +17,12 @@ concept GoalRegion = Belief<B> && requires(const G& goal, const B& belief) {
     { goal.contains(belief) } -> std::convertible_to<bool>;
 };
 
+/// Refinement `ApproachableGoal`: `near(belief)` says that stopping there may
+/// reach the goal. It only decides where B-EST spends the extra stop
+/// expansions; the goal itself is still decided by `contains`.
+template <class G, class B>
+concept ApproachableGoal = GoalRegion<G, B> && requires(const G& goal, const B& belief) {
+    { goal.near(belief) } -> std::convertible_to<bool>;
+};
+
 }  // namespace aobest

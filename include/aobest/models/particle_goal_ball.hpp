@@ -26,6 +26,7 @@ struct GoalBallParams {
     double fraction = 1.0;                ///< γ in (0, 1]
     double rest_speed_mps = 0.005;        ///< > 0; linear speed counted as rest
     double rest_angular_speed_radps = 0.05;  ///< > 0; angular speed counted as rest
+    double approach_radius_m = 0.005;     ///< `near`: enough particles this close (> radius_m)
 
     void validate() const {
         require_finite_entries("goal.pose.position", goal.position);
@@ -35,6 +36,9 @@ struct GoalBallParams {
         require_in_left_open("goal.fraction", fraction, 0.0, 1.0);
         require_positive("goal.rest_speed_mps", rest_speed_mps);
         require_positive("goal.rest_angular_speed_radps", rest_angular_speed_radps);
+        if (!(approach_radius_m >= radius_m))
+            detail::refuse("goal.approach_radius_m", detail::describe(approach_radius_m),
+                           "must be >= goal.radius_m = " + detail::describe(radius_m));
     }
 };
 
@@ -53,6 +57,17 @@ public:
         std::size_t inside = 0;
         for (const auto& p : belief.particles) inside += reached(p) ? 1U : 0U;
         return inside >= required(belief.particle_count());
+    }
+
+    /// Enough alive particles within the approach radius, moving or not:
+    /// stopping here may reach the goal (models `ApproachableGoal`).
+    [[nodiscard]] bool near(const ParticleBelief& belief) const {
+        std::size_t close = 0;
+        for (const auto& p : belief.particles)
+            close += p.alive && pose_distance(p.pose, params_.goal, params_.rotation_length_m) < params_.approach_radius_m
+                         ? 1U
+                         : 0U;
+        return close >= required(belief.particle_count());
     }
 
     /// The least number of the N particles that must reach the ball.

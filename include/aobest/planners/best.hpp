@@ -12,6 +12,13 @@
 //       if s' ∈ 𝒢: return trajectory to s'
 //   return failure
 //
+// One refinement (docs/design.md): the goal asks for rest, which a random
+// control rarely gives. When the goal says a new node is near
+// (`ApproachableGoal`) and the sampler knows how to stop (`StoppingSampler`),
+// B-EST also expands that node with the stop controls, each counted as an
+// iteration and checked by isValid like any other; the plan then ends with
+// the robot at rest.
+//
 // Standard EST is this planner with a one-particle belief (the nominal grasp).
 // All randomness comes from the planner's own Rng, drawn on the calling
 // thread, so a seed and an iteration budget fix the tree.
@@ -30,6 +37,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 
 namespace aobest {
@@ -79,28 +87,25 @@ public:
             static_cast<std::size_t>(std::ceil(params_.min_surviving_fraction * static_cast<double>(n) - 1e-9));
         if (tree_.size() == 1 && cost_bound > 0.0 && goal_.contains(tree_[0].belief)) return extract(0, stop);
         while (!stop.reached(iterations_)) {
-            ++iterations_;
-            stop.report(iterations_, tree_.size());
+            stop.report(iterations_ + 1, tree_.size());
             const std::size_t parent = cells_.sample(rng_);
-            const auto& from = tree_[parent];
-            const control_type u = sampler_.sample(from.belief, rng_);
-            const SegmentOutcome outcome = dynamics_.propagate(from.belief, u, child_, workspace_);
-            const double cost = from.cost + outcome.cost;
-            const double time = from.time_s + dynamics_.duration(u);
-            // isValid (Algorithm 1): inside the state space, the cost bound of
-            // AO-x, enough survivors, T_max.
-            if (!outcome.in_bounds || !(cost < cost_bound) || child_.alive_count() < min_alive ||
-                time > params_.max_plan_duration_s)
-                continue;
-            const std::size_t node = tree_.add(child_, u, parent, cost, time);
-            cells_.insert(node, tree_[node].belief.projection(), cost);
-            if (goal_.contains(tree_[node].belief)) return extract(node, stop);
+            const control_type u = sampler_.sample(tree_[parent].belief, rng_);
+            const auto node = expand(parent, u, cost_bound, min_alive);
+            if (!node) continue;
+            if (goal_.contains(tree_[*node].belief)) return extract(*node, stop);
+            if constexpr (ApproachableGoal<Goal, belief_type> &&
+                          StoppingSampler<Sampler, belief_type, control_type>) {
+                if (!goal_.near(tree_[*node].belief)) continue;
+                std::optional<std::size_t> last = node;
+                for (const control_type& halt : sampler_.stop_controls(tree_[*node].belief)) {
+                    if (stop.reached(iterations_)) return failure(stop);
+                    last = expand(*last, halt, cost_bound, min_alive);
+                    if (!last) break;
+                }
+                if (last && goal_.contains(tree_[*last].belief)) return extract(*last, stop);
+            }
         }
-        plan_type failure;
-        failure.iterations = iterations_;
-        failure.nodes = tree_.size();
-        failure.elapsed_s = stop.elapsed_s();
-        return failure;
+        return failure(stop);
     }
 
     /// Tree reuse between AO-x rounds (Hauser's AO-EST): drop nodes of cost
@@ -127,6 +132,32 @@ public:
     [[nodiscard]] const belief_type& start() const noexcept { return start_; }
 
 private:
+    // integrate + isValid + append of Algorithm 1 for one control; counts an
+    // iteration. Returns the new node, or nothing when isValid rejects it.
+    std::optional<std::size_t> expand(std::size_t parent, const control_type& u, double cost_bound,
+                                      std::size_t min_alive) {
+        ++iterations_;
+        const SegmentOutcome outcome = dynamics_.propagate(tree_[parent].belief, u, child_, workspace_);
+        const double cost = tree_[parent].cost + outcome.cost;
+        const double time = tree_[parent].time_s + dynamics_.duration(u);
+        // isValid: inside the state space, the cost bound of AO-x, enough
+        // survivors, T_max.
+        if (!outcome.in_bounds || !(cost < cost_bound) || child_.alive_count() < min_alive ||
+            time > params_.max_plan_duration_s)
+            return std::nullopt;
+        const std::size_t node = tree_.add(child_, u, parent, cost, time);
+        cells_.insert(node, tree_[node].belief.projection(), cost);
+        return node;
+    }
+
+    plan_type failure(const Termination& stop) const {
+        plan_type out;
+        out.iterations = iterations_;
+        out.nodes = tree_.size();
+        out.elapsed_s = stop.elapsed_s();
+        return out;
+    }
+
     void refile() {
         cells_.clear();
         for (std::size_t i = 0; i < tree_.size(); ++i)

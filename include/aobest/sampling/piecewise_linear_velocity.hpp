@@ -8,7 +8,8 @@
 // axes; with probability `stop_probability` the end twist is zero instead, so
 // that the tree holds set points at rest, where a goal can be declared (see
 // ParticleGoalBall). Durations are uniform over the whole numbers of time
-// steps in [min_duration_s, max_duration_s].
+// steps in [min_duration_s, max_duration_s]. `stop_controls` gives the
+// ramp to rest and the hold that B-EST tries near the goal.
 
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/errors.hpp"
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace aobest {
 
@@ -28,6 +30,8 @@ struct PiecewiseLinearVelocityParams {
     double min_duration_s = 0.05;          ///< > 0, >= one time step
     double max_duration_s = 0.4;           ///< >= min_duration_s
     double stop_probability = 0.2;         ///< in [0, 1]
+    double stop_duration_s = 0.2;          ///< stop controls: ramp to rest over this, > 0
+    double settle_duration_s = 0.3;        ///< stop controls: then hold still this long, >= 0
     DofProjection dof = DofProjection::planar3;
 
     void validate(double time_step_s) const {
@@ -44,6 +48,8 @@ struct PiecewiseLinearVelocityParams {
         require_non_negative("sampler.stop_probability", stop_probability);
         if (stop_probability > 1.0)
             detail::refuse("sampler.stop_probability", detail::describe(stop_probability), "must be <= 1");
+        require_positive("sampler.stop_duration_s", stop_duration_s);
+        require_non_negative("sampler.settle_duration_s", settle_duration_s);
     }
 };
 
@@ -66,6 +72,15 @@ public:
         sample_ball(u.end_twist, 0, params_.max_linear_speed_mps, rng);
         sample_ball(u.end_twist, 3, params_.max_angular_speed_radps, rng);
         return u;
+    }
+
+    /// Ramp the set point to rest over `stop_duration_s`, then hold it for
+    /// `settle_duration_s` (both rounded to whole time steps).
+    [[nodiscard]] std::vector<SetPointRamp> stop_controls(const ParticleBelief& /*belief*/) const {
+        auto quantised = [&](double s) { return std::max(1.0, std::round(s / time_step_s_)) * time_step_s_; };
+        std::vector<SetPointRamp> out{{Twist::Zero(), quantised(params_.stop_duration_s)}};
+        if (params_.settle_duration_s > 0.0) out.push_back({Twist::Zero(), quantised(params_.settle_duration_s)});
+        return out;
     }
 
     [[nodiscard]] const PiecewiseLinearVelocityParams& params() const noexcept { return params_; }

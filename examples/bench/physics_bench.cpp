@@ -1,0 +1,131 @@
+// aobest-physics-bench: throughput of the physics backends under the
+// assembly model, for N = 1 and N = 10 particles:
+//  - particle-steps per second in free space and in sliding contact,
+//  - B-EST expansions per second on the backend's peg scene,
+//  - the share of planning time spent outside the physics step (planner
+//    overhead: impedance, cost, tree, cell map, threads).
+// Each figure is the median of --repeats runs, on one thread.
+//
+//   aobest-physics-bench [--seconds 3] [--repeats 3]
+
+#include "cli.hpp"
+#include "query.hpp"
+#include "timed_engine.hpp"
+
+#include <aobest/aobest.hpp>
+#ifdef AOBEST_BENCH_WITH_BULLET
+#include <aobest/backends/bullet/peg.hpp>
+#endif
+
+#include <chrono>
+#include <cstdio>
+
+namespace {
+
+using namespace aobest;
+using namespace aobest::bench;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Particle-steps per second of `controls` replayed from `start` for `seconds`.
+template <class Dynamics>
+double particle_steps_per_second(const Dynamics& dyn, const ParticleBelief& start,
+                                 const std::vector<SetPointRamp>& controls, double seconds) {
+    auto ws = dyn.make_workspace();
+    ParticleBelief b = start, next;
+    std::size_t steps = 0;
+    const auto t0 = Clock::now();
+    while (seconds_since(t0) < seconds) {
+        b = start;
+        for (const auto& u : controls) {
+            dyn.propagate(b, u, next, ws);
+            std::swap(b, next);
+            steps += b.alive_count() * static_cast<std::size_t>(std::lround(u.duration_s / dyn.time_step()));
+        }
+    }
+    return static_cast<double>(steps) / seconds_since(t0);
+}
+
+struct Figures {
+    double free_steps = 0, contact_steps = 0, expansions = 0, overhead = 0;
+};
+
+template <class Engine>
+Figures measure(const Engine& engine, AssemblyTask task, std::size_t particles, double seconds, std::size_t repeats) {
+    const TimedEngine<Engine> timed(engine);
+    task.assembly.threads = 1;
+    AssemblyParams unbounded = task.assembly;
+    unbounded.bounds = SetPointBounds{};
+    const AssemblyDynamics<TimedEngine<Engine>> free_dyn(timed, unbounded);
+    const AssemblyDynamics<TimedEngine<Engine>> dyn(timed, task.assembly);
+
+    // Free space: 20 cm above the scene, sweeping around.
+    AssemblyTask lifted = task;
+    lifted.start.position.z() += 0.2;
+    Twist a = Twist::Zero(), b = Twist::Zero();
+    a[0] = 0.04;
+    a[2] = 0.02;
+    b[0] = -0.04;
+    b[4] = 0.2;
+    const std::vector<SetPointRamp> sweep{{a, 0.2}, {b, 0.2}, {Twist::Zero(), 0.2}};
+    // Contact: start touching the top face beside the hole, pressed 8 mm
+    // into it, and slide back and forth along it.
+    AssemblyTask touching = task;
+    touching.start.position = Vector3(-0.015, 0.0, task.start.position.z() - 0.015);
+    Twist press = Twist::Zero(), left = Twist::Zero(), right = Twist::Zero();
+    press[2] = -0.04;
+    left[0] = -0.01;
+    right[0] = 0.01;
+    const std::vector<SetPointRamp> slide{{press, 0.4}, {Twist::Zero(), 0.2}, {left, 0.3}, {right, 0.6}, {left, 0.3}};
+
+    std::vector<double> free_runs, contact_runs, expansion_runs, overhead_runs;
+    for (std::size_t r = 0; r < repeats; ++r) {
+        free_runs.push_back(
+            particle_steps_per_second(free_dyn, lifted.start_belief(particles, r, particles == 1), sweep, seconds));
+        contact_runs.push_back(
+            particle_steps_per_second(free_dyn, touching.start_belief(particles, r, particles == 1), slide, seconds));
+        auto planner = make_best(dyn, task, task.start_belief(particles, r, particles == 1), r);
+        Termination stop(seconds);
+        timed.reset_clock();
+        const auto t0 = Clock::now();
+        // Replan from scratch until the budget is used: a solved query ends early.
+        while (!stop.reached(planner.iterations()))
+            if (planner.plan(stop).solved()) planner.restart();
+        const double total = seconds_since(t0);
+        expansion_runs.push_back(static_cast<double>(planner.iterations()) / total);
+        overhead_runs.push_back(1.0 - timed.step_seconds() / total);
+    }
+    return {median(free_runs), median(contact_runs), median(expansion_runs), median(overhead_runs)};
+}
+
+void print(const char* backend, const char* scene, std::size_t n, const Figures& f) {
+    std::printf("%-9s %-8s %3zu %14.3g %14.3g %12.1f %9.1f %%\n", backend, scene, n, f.free_steps, f.contact_steps,
+                f.expansions, 100.0 * f.overhead);
+}
+
+int run(int argc, char** argv) {
+    const Arguments args(argc, argv, {"--seconds", "--repeats"}, {});
+    const double seconds = args.positive("--seconds", 3.0);
+    const std::size_t repeats = args.count("--repeats", 3, 1);
+    std::printf("%-9s %-8s %3s %14s %14s %12s %11s\n", "backend", "scene", "N", "free steps/s", "contact st/s",
+                "expansions/s", "overhead");
+    const analytic::ToyPeg toy = analytic::toy_peg();
+    for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
+        print("analytic", "toy-peg", n, measure(analytic::PlanarBoxEngine(toy.scene), toy.task, n, seconds, repeats));
+#ifdef AOBEST_BENCH_WITH_BULLET
+    const bullet::PegProblem peg = bullet::peg(DofProjection::planar3);
+    for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
+        print("bullet", "peg-3d", n, measure(bullet::BulletEngine(peg.scene), peg.task, n, seconds, repeats));
+#endif
+    std::printf("steps/s: particle-steps of 1 ms per second, one thread; overhead: planning time outside the "
+                "physics step\n");
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return guarded_main("aobest-physics-bench", [&] { return run(argc, argv); });
+}
