@@ -35,7 +35,9 @@ aobest_add_test_executable(aobest-unit-tests
     unit/planners/best.cpp
     unit/planners/ao_x.cpp
     unit/io/json.cpp
-    unit/io/trajectory_export.cpp)
+    unit/io/trajectory_export.cpp
+    unit/io/scene_file.cpp)
+target_compile_definitions(aobest-unit-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 aobest_add_test_executable(aobest-static-tests static/concepts.cpp)
 

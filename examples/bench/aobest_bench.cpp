@@ -25,6 +25,7 @@ using namespace aobest::bench;
 constexpr const char* usage = R"(usage: aobest-bench [options]
   --scene NAME          scene to plan (default toy-peg); --list shows them
   --backend NAME        physics backend (default analytic)
+  --scene-file PATH     plan the scene in a scene file (docs/scene-files.md) instead
   --planner KIND        est | best | ao-best (default best); est = one nominal particle
   --particles N         particles of B-EST and AO-B-EST (default 10)
   --time S              wall-clock budget per query in seconds (default 10)
@@ -94,7 +95,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const QueryO
 
 int run(int argc, char** argv) {
     const Arguments args(argc, argv,
-                         {"--scene", "--backend", "--planner", "--particles", "--time", "--queries", "--rollouts",
+                         {"--scene", "--scene-file", "--backend", "--planner", "--particles", "--time", "--queries", "--rollouts",
                           "--seed", "--threads", "--tree", "--cost-at", "--json"},
                          {"--list", "--help"});
     if (args.has("--help")) {
@@ -121,11 +122,12 @@ int run(int argc, char** argv) {
     const std::string scene = args.text("--scene", "toy-peg");
     const std::string backend = args.text("--backend", "analytic");
 
-    const auto runner = find_scene(scene, backend, threads);
+    const auto runner = args.has("--scene-file") ? scene_file_runner(args.text("--scene-file", ""), backend, threads)
+                                                 : find_scene(scene, backend, threads);
     if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");
 
     const TerminalProgress progress;
-    const std::string label = to_string(options.planner) + " " + scene;
+    const std::string label = to_string(options.planner) + " " + runner->scene;
     std::vector<QueryRecord> records;
     std::size_t solved = 0;
     for (std::size_t q = 0; q < queries; ++q) {
@@ -137,7 +139,7 @@ int run(int argc, char** argv) {
 
     const Summary summary = summarize(records);
     std::printf("scene %s, backend %s, planner %s, particles %zu, %zu queries of %.3g s, %zu rollouts per plan\n",
-                scene.c_str(), backend.c_str(), to_string(options.planner).c_str(),
+                runner->scene.c_str(), backend.c_str(), to_string(options.planner).c_str(),
                 options.planner == PlannerKind::est ? std::size_t{1} : options.particles, queries, options.time_s,
                 options.rollouts);
     std::printf("  solve rate               %.3f\n", summary.solve_rate);

@@ -10,12 +10,10 @@
 
 #include "cli.hpp"
 #include "query.hpp"
+#include "scenes.hpp"
 #include "timed_engine.hpp"
 
 #include <aobest/aobest.hpp>
-#ifdef AOBEST_BENCH_WITH_BULLET
-#include <aobest/backends/bullet/peg.hpp>
-#endif
 
 #include <chrono>
 #include <cstdio>
@@ -115,9 +113,10 @@ int run(int argc, char** argv) {
     for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
         print("analytic", "toy-peg", n, measure(analytic::PlanarBoxEngine(toy.scene), toy.task, n, seconds, repeats));
 #ifdef AOBEST_BENCH_WITH_BULLET
-    const bullet::PegProblem peg = bullet::peg(DofProjection::planar3);
+    const SceneFile peg = load_scene_file(shipped_scene("peg-3d"));
     for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
-        print("bullet", "peg-3d", n, measure(bullet::BulletEngine(peg.scene), peg.task, n, seconds, repeats));
+        print("bullet", "peg-3d", n,
+              measure(bullet::BulletEngine(bullet::scene_from(peg)), peg.task, n, seconds, repeats));
 #endif
     std::printf("steps/s: particle-steps of 1 ms per second, one thread; overhead: planning time outside the "
                 "physics step\n");

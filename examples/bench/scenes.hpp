@@ -6,8 +6,10 @@
 #include "query.hpp"
 
 #include <aobest/aobest.hpp>
+#include <aobest/backends/analytic/from_scene_file.hpp>
+#include <aobest/io/scene_file.hpp>
 #ifdef AOBEST_BENCH_WITH_BULLET
-#include <aobest/backends/bullet/peg.hpp>
+#include <aobest/backends/bullet/from_scene_file.hpp>
 #endif
 
 #include <functional>
@@ -42,14 +44,29 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     return runner;
 }
 
-#ifdef AOBEST_BENCH_WITH_BULLET
-inline SceneRunner bullet_peg(DofProjection dof, std::size_t threads) {
-    bullet::PegProblem peg = bullet::peg(dof);
-    peg.task.assembly.threads = threads;
-    return make_runner(peg.task.name, "bullet", peg.task,
-                       AssemblyDynamics<bullet::BulletEngine>(bullet::BulletEngine(peg.scene), peg.task.assembly));
+/// The shipped scene files (examples/scenes/, found through AOBEST_SCENE_DIR).
+[[nodiscard]] inline std::string shipped_scene(const std::string& name) {
+    return std::string(AOBEST_SCENE_DIR) + "/" + name + ".json";
 }
+
+/// A runner for a scene file on a backend, or nothing for an unknown backend.
+[[nodiscard]] inline std::optional<SceneRunner> scene_file_runner(const std::string& path, const std::string& backend,
+                                                                  std::size_t threads) {
+    SceneFile file = load_scene_file(path);
+    file.task.assembly.threads = threads;
+    const std::string name = file.task.name.empty() ? path : file.task.name;
+    if (backend == "analytic")
+        return make_runner(name, backend, file.task,
+                           AssemblyDynamics<analytic::PlanarBoxEngine>(
+                               analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task.assembly));
+#ifdef AOBEST_BENCH_WITH_BULLET
+    if (backend == "bullet")
+        return make_runner(name, backend, file.task,
+                           AssemblyDynamics<bullet::BulletEngine>(bullet::BulletEngine(bullet::scene_from(file)),
+                                                                  file.task.assembly));
 #endif
+    return std::nullopt;
+}
 
 [[nodiscard]] inline const std::vector<SceneEntry>& scene_registry() {
     static const std::vector<SceneEntry> entries{
@@ -62,8 +79,10 @@ inline SceneRunner bullet_peg(DofProjection dof, std::size_t threads) {
                                                                             toy.task.assembly));
          }},
 #ifdef AOBEST_BENCH_WITH_BULLET
-        {"peg-3d", "bullet", [](std::size_t threads) { return bullet_peg(DofProjection::planar3, threads); }},
-        {"peg-5d", "bullet", [](std::size_t threads) { return bullet_peg(DofProjection::spatial5, threads); }},
+        {"peg-3d", "bullet",
+         [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-3d"), "bullet", threads); }},
+        {"peg-5d", "bullet",
+         [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-5d"), "bullet", threads); }},
 #endif
     };
     return entries;

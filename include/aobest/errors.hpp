@@ -20,13 +20,17 @@ namespace aobest {
 /// the dotted path of the offending member (e.g. "noise.translation_sigma_m").
 class InvalidInput : public std::invalid_argument {
 public:
-    InvalidInput(std::string field, const std::string& message)
-        : std::invalid_argument("aobest: " + field + ": " + message), field_(std::move(field)) {}
+    InvalidInput(std::string field, std::string message)
+        : std::invalid_argument("aobest: " + field + ": " + message), field_(std::move(field)),
+          message_(std::move(message)) {}
 
     [[nodiscard]] const std::string& field() const noexcept { return field_; }
+    /// What is wrong with the field, without the field's name.
+    [[nodiscard]] const std::string& message() const noexcept { return message_; }
 
 private:
     std::string field_;
+    std::string message_;
 };
 
 namespace detail {

@@ -22,6 +22,7 @@
 
 #include "aobest/concepts/contact_engine.hpp"
 #include "aobest/errors.hpp"
+#include "aobest/geometry/box.hpp"
 #include "aobest/geometry/dof.hpp"
 #include "aobest/geometry/pose.hpp"
 
@@ -39,13 +40,6 @@
 #endif
 
 namespace aobest::bullet {
-
-/// A box: `half_extents` (m) around `pose` (in the object frame for parts of
-/// the object, in the world for the environment).
-struct Box {
-    Pose pose;
-    Vector3 half_extents = Vector3::Zero();
-};
 
 struct ContactParams {
     double margin_m = 1e-4;           ///< collision margin (Bullet's default of 4 cm breaks mm parts)

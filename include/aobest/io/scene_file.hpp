@@ -1,0 +1,309 @@
+#pragma once
+// Scene files: one JSON document holding an assembly problem — geometry
+// (boxes), start and goal, uncertainty, gains, wrench limits, DoF projection
+// and the planner's budget. The format is documented in docs/scene-files.md;
+// the member names are those of the C++ parameter structs, so an error
+// names the same field either way. A malformed or physically invalid file is
+// refused with the field, the file and line, and the value.
+
+#include "aobest/errors.hpp"
+#include "aobest/geometry/box.hpp"
+#include "aobest/io/json.hpp"
+#include "aobest/models/assembly_task.hpp"
+#include "aobest/models/impedance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace aobest {
+
+/// Contact settings shared by the backends; each uses what applies to it.
+struct ContactSettings {
+    double friction = 0.3;        ///< Coulomb μ between part and environment, >= 0
+    double margin_m = 1e-4;       ///< collision margin (Bullet), > 0
+    int solver_iterations = 10;   ///< constraint solver iterations (Bullet), >= 1
+};
+
+struct SceneFile {
+    std::string source;                 ///< the file it was read from
+    AssemblyTask task;
+    std::vector<Box> part;              ///< the grasped part, boxes in its centre-of-mass frame
+    double part_mass_kg = 0.1;
+    ApparentInertia apparent_inertia;
+    std::vector<Box> environment;       ///< the static geometry
+    double time_step_s = 1e-3;
+    ContactSettings contact;
+    std::size_t particles = 10;         ///< N of B-EST
+    double time_budget_s = 60.0;        ///< planning budget per query
+
+    /// The driven body: the part as a solid box of its bounding extents, plus
+    /// the robot's apparent inertia.
+    [[nodiscard]] RigidInertia driven_inertia() const {
+        Vector3 lo = Vector3::Constant(1e300), hi = Vector3::Constant(-1e300);
+        for (const Box& b : part) {
+            lo = lo.cwiseMin(b.pose.position - b.half_extents);
+            hi = hi.cwiseMax(b.pose.position + b.half_extents);
+        }
+        return driven_body(solid_box(part_mass_kg, hi - lo), apparent_inertia);
+    }
+};
+
+namespace detail {
+
+// Reads one JSON object: typed members, and at the end refuses members it
+// did not read (a misspelt key is an error, not a silent default). Records
+// the line of every field it reads under its dotted path.
+class ObjectReader {
+public:
+    ObjectReader(const json::Value& value, std::string path, std::map<std::string, std::size_t>& lines,
+                 const std::string& source)
+        : value_(value), path_(std::move(path)), lines_(lines), source_(source) {
+        if (!value.is_object()) fail(path_, value, "must be an object");
+    }
+
+    [[nodiscard]] const json::Value* get(const std::string& key) {
+        used_.push_back(key);
+        const json::Value* v = value_.find(key);
+        if (v != nullptr) lines_[field(key)] = v->line;
+        return v;
+    }
+
+    void number(const std::string& key, double& out) {
+        if (const json::Value* v = get(key)) {
+            if (!v->is_number()) fail(field(key), *v, "must be a number");
+            out = std::get<double>(v->data);
+        }
+    }
+
+    void count(const std::string& key, std::size_t& out) {
+        if (const json::Value* v = get(key)) {
+            const double d = v->is_number() ? std::get<double>(v->data) : -1.0;
+            if (!(d >= 0.0) || d != std::floor(d) || d > 1e12) fail(field(key), *v, "must be a whole number >= 0");
+            out = static_cast<std::size_t>(d);
+        }
+    }
+
+    void vector3(const std::string& key, Vector3& out) {
+        if (const json::Value* v = get(key)) {
+            const auto* a = std::get_if<json::Array>(&v->data);
+            if (a == nullptr || a->size() != 3) fail(field(key), *v, "must be an array of 3 numbers");
+            for (std::size_t i = 0; i < 3; ++i) {
+                if (!(*a)[i].is_number()) fail(field(key) + "[" + std::to_string(i) + "]", (*a)[i], "must be a number");
+                out[static_cast<Eigen::Index>(i)] = std::get<double>((*a)[i].data);
+            }
+        }
+    }
+
+    /// A pose from "position_m" and "rotation_rad" (a rotation vector).
+    void pose(Pose& out) {
+        vector3("position_m", out.position);
+        Vector3 r = Vector3::Zero();
+        vector3("rotation_rad", r);
+        require_finite_entries(field("rotation_rad"), r);
+        out.orientation = rotation_exp(r);
+    }
+
+    [[nodiscard]] ObjectReader object(const std::string& key, const json::Value& fallback) {
+        const json::Value* v = get(key);
+        return {v != nullptr ? *v : fallback, field(key), lines_, source_};
+    }
+
+    [[nodiscard]] std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+    void finish() const {
+        for (const auto& [key, v] : std::get<json::Object>(value_.data))
+            if (std::find(used_.begin(), used_.end(), key) == used_.end())
+                fail(field(key), v, "is not a field of this object");
+    }
+
+    [[noreturn]] void fail(const std::string& field_name, const json::Value& v, const std::string& what) const {
+        throw InvalidInput(field_name, "value " + v.describe() + " " + what + " (" + source_ + ":" +
+                                           std::to_string(v.line) + ")");
+    }
+
+    /// A reader for a nested value (an array element) that shares the line table.
+    [[nodiscard]] ObjectReader child(const json::Value& v, std::string path) const {
+        return {v, std::move(path), lines_, source_};
+    }
+
+private:
+    const json::Value& value_;
+    std::string path_;
+    std::map<std::string, std::size_t>& lines_;
+    const std::string& source_;
+    std::vector<std::string> used_;
+};
+
+inline std::vector<Box> read_boxes(ObjectReader& parent, const std::string& key) {
+    std::vector<Box> boxes;
+    const json::Value* v = parent.get(key);
+    if (v == nullptr) return boxes;
+    const auto* items = std::get_if<json::Array>(&v->data);
+    if (items == nullptr) parent.fail(parent.field(key), *v, "must be an array of boxes");
+    for (std::size_t i = 0; i < items->size(); ++i) {
+        ObjectReader box = parent.child((*items)[i], parent.field(key) + "[" + std::to_string(i) + "]");
+        Box b;
+        box.vector3("half_extents", b.half_extents);
+        box.pose(b.pose);
+        box.finish();
+        boxes.push_back(b);
+    }
+    return boxes;
+}
+
+inline DofProjection read_dof(ObjectReader& root) {
+    const json::Value* v = root.get("dof");
+    if (v == nullptr) return DofProjection::spatial6;
+    for (const DofProjection d : {DofProjection::planar3, DofProjection::spatial5, DofProjection::spatial6})
+        if (v->is_string() && std::get<std::string>(v->data) == to_string(d)) return d;
+    root.fail("dof", *v, "must be one of \"3d\", \"5d\", \"6d\"");
+}
+
+}  // namespace detail
+
+/// Reads a scene from parsed JSON; `source` names the file in errors.
+[[nodiscard]] inline SceneFile read_scene(const json::Value& doc, const std::string& source) {
+    std::map<std::string, std::size_t> lines;
+    SceneFile scene;
+    scene.source = source;
+    AssemblyTask& task = scene.task;
+    const json::Value empty{json::Object{}, 0};
+    detail::ObjectReader root(doc, "", lines, source);
+    if (const json::Value* name = root.get("name"); name != nullptr && name->is_string())
+        task.name = std::get<std::string>(name->data);
+    task.dof = detail::read_dof(root);
+    task.sampler.dof = task.dof;
+    root.number("time_step_s", scene.time_step_s);
+
+    auto part = root.object("part", empty);
+    part.number("mass_kg", scene.part_mass_kg);
+    scene.part = detail::read_boxes(part, "boxes");
+    part.finish();
+    auto apparent = root.object("apparent_inertia", empty);
+    apparent.number("mass_kg", scene.apparent_inertia.mass_kg);
+    apparent.number("inertia_kgm2", scene.apparent_inertia.inertia_kgm2);
+    apparent.finish();
+    auto environment = root.object("environment", empty);
+    scene.environment = detail::read_boxes(environment, "boxes");
+    environment.finish();
+
+    auto start = root.object("start", empty);
+    start.pose(task.start);
+    start.finish();
+    auto goal = root.object("goal", empty);
+    goal.pose(task.goal.goal);
+    goal.number("radius_m", task.goal.radius_m);
+    goal.number("rotation_length_m", task.goal.rotation_length_m);
+    goal.number("fraction", task.goal.fraction);
+    goal.number("rest_speed_mps", task.goal.rest_speed_mps);
+    goal.number("rest_angular_speed_radps", task.goal.rest_angular_speed_radps);
+    goal.number("approach_radius_m", task.goal.approach_radius_m);
+    goal.finish();
+    auto noise = root.object("noise", empty);
+    noise.number("translation_sigma_m", task.noise.translation_sigma_m);
+    noise.number("rotation_sigma_rad", task.noise.rotation_sigma_rad);
+    noise.finish();
+    auto impedance = root.object("impedance", empty);
+    impedance.number("translational_stiffness_N_per_m", task.assembly.impedance.translational_stiffness_N_per_m);
+    impedance.number("rotational_stiffness_Nm_per_rad", task.assembly.impedance.rotational_stiffness_Nm_per_rad);
+    impedance.number("damping_ratio", task.assembly.impedance.damping_ratio);
+    impedance.finish();
+    auto limits = root.object("limits", empty);
+    limits.number("max_force_N", task.assembly.limits.max_force_N);
+    limits.number("max_torque_Nm", task.assembly.limits.max_torque_Nm);
+    limits.finish();
+    auto bounds = root.object("bounds", empty);
+    bounds.vector3("min_position_m", task.assembly.bounds.min_position_m);
+    bounds.vector3("max_position_m", task.assembly.bounds.max_position_m);
+    bounds.number("max_rotation_rad", task.assembly.bounds.max_rotation_rad);
+    bounds.finish();
+    auto contact = root.object("contact", empty);
+    contact.number("friction", scene.contact.friction);
+    contact.number("margin_m", scene.contact.margin_m);
+    std::size_t iterations = static_cast<std::size_t>(scene.contact.solver_iterations);
+    contact.count("solver_iterations", iterations);
+    scene.contact.solver_iterations = static_cast<int>(iterations);
+    contact.finish();
+    auto sampler = root.object("sampler", empty);
+    sampler.number("max_linear_speed_mps", task.sampler.max_linear_speed_mps);
+    sampler.number("max_angular_speed_radps", task.sampler.max_angular_speed_radps);
+    sampler.number("min_duration_s", task.sampler.min_duration_s);
+    sampler.number("max_duration_s", task.sampler.max_duration_s);
+    sampler.number("stop_probability", task.sampler.stop_probability);
+    sampler.number("stop_duration_s", task.sampler.stop_duration_s);
+    sampler.number("settle_duration_s", task.sampler.settle_duration_s);
+    sampler.finish();
+    auto cells = root.object("cells", empty);
+    double cell_position = 0.005, cell_rotation = 0.1;
+    cells.number("position_m", cell_position);
+    cells.number("rotation_rad", cell_rotation);
+    cells.finish();
+    const AxisMask free = free_axes(task.dof);
+    for (int a = 0; a < 6; ++a)
+        task.cell_size[a] = free[static_cast<std::size_t>(a)] ? (a < 3 ? cell_position : cell_rotation)
+                                                               : std::numeric_limits<double>::infinity();
+    auto planner = root.object("planner", empty);
+    planner.count("particles", scene.particles);
+    planner.number("time_budget_s", scene.time_budget_s);
+    planner.number("min_surviving_fraction", task.planner.min_surviving_fraction);
+    planner.number("max_plan_duration_s", task.planner.max_plan_duration_s);
+    planner.number("cost_cells", task.planner.cost_cells);
+    planner.number("time_rate_W", task.time_rate_W);
+    planner.finish();
+    root.finish();
+
+    // Physical validity, through the same checks the C++ structs make; the
+    // error gets the file and line of the field it names.
+    try {
+        if (scene.part.empty()) detail::refuse("part.boxes", "[]", "must hold at least one box");
+        if (scene.environment.empty()) detail::refuse("environment.boxes", "[]", "must hold at least one box");
+        for (const auto* list : {&scene.part, &scene.environment})
+            for (std::size_t i = 0; i < list->size(); ++i)
+                for (int a = 0; a < 3; ++a)
+                    require_positive((list == &scene.part ? "part.boxes[" : "environment.boxes[") + std::to_string(i) +
+                                         "].half_extents",
+                                     (*list)[i].half_extents[a]);
+        require_positive("time_step_s", scene.time_step_s);
+        require_positive("part.mass_kg", scene.part_mass_kg);
+        scene.apparent_inertia.validate();
+        require_non_negative("contact.friction", scene.contact.friction);
+        require_positive("contact.margin_m", scene.contact.margin_m);
+        require_nonzero_count("contact.solver_iterations", iterations);
+        require_nonzero_count("planner.particles", scene.particles);
+        require_positive("planner.time_budget_s", scene.time_budget_s);
+        require_finite_entries("start.position_m", task.start.position);
+        require_finite_entries("goal.position_m", task.goal.goal.position);
+        task.goal.validate();
+        task.noise.validate();
+        task.assembly.validate();
+        task.sampler.validate(scene.time_step_s);
+        task.planner.validate();
+        require_positive("planner.time_rate_W", task.time_rate_W);
+    } catch (const InvalidInput& e) {
+        // The line of the field, else of the nearest enclosing object read.
+        auto line = lines.find(e.field());
+        for (std::string prefix = e.field(); line == lines.end() && !prefix.empty();) {
+            const auto cut = prefix.find_last_of(".[");
+            prefix = cut == std::string::npos ? std::string() : prefix.substr(0, cut);
+            line = lines.find(prefix);
+        }
+        const std::string where = line != lines.end() ? source + ":" + std::to_string(line->second) : source;
+        throw InvalidInput(e.field(), e.message() + " (" + where + ")");
+    }
+    return scene;
+}
+
+[[nodiscard]] inline SceneFile load_scene_file(const std::string& path) {
+    try {
+        return read_scene(json::parse_file(path), path);
+    } catch (const json::ParseError& e) {
+        throw InvalidInput("scene_file", e.what());
+    }
+}
+
+}  // namespace aobest
