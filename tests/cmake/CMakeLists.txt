@@ -32,3 +32,16 @@ add_test(NAME consumer.add_subdirectory
         --build-options "-DAOBEST_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DCMAKE_BUILD_TYPE=Release"
         --test-command consumer)
 set_tests_properties(consumer.add_subdirectory PROPERTIES PASS_REGULAR_EXPRESSION "consumer: [0-9]+ iterations")
+
+if(TARGET aobest::bullet)
+    add_test(NAME consumer.find_package_bullet
+        COMMAND "${CMAKE_CTEST_COMMAND}"
+            --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/find_package_bullet"
+                "${CMAKE_CURRENT_BINARY_DIR}/find_package_bullet"
+            --build-generator "${CMAKE_GENERATOR}"
+            --build-options "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=Release"
+            --test-command consumer)
+    set_tests_properties(consumer.find_package_bullet PROPERTIES
+        FIXTURES_REQUIRED aobest_installed
+        PASS_REGULAR_EXPRESSION "consumer: peg rests at")
+endif()
