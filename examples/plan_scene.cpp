@@ -1,0 +1,90 @@
+// aobest-plan: plan one scene file and write the robot-ready trajectory.
+// Shows progress on a terminal, then writes the set-point trajectory
+// resampled at the command rate as PREFIX.csv and PREFIX.json (time, pose,
+// twist of the controlled frame, plus the planning metadata).
+//
+//   aobest-plan examples/scenes/peg-3d.json --backend bullet --planner ao-best
+//               --time 30 --seed 1 --threads 2 --out peg-3d-plan [--rate 200] [--rollouts 200]
+
+#include "cli.hpp"
+#include "scenes.hpp"
+#include "terminal_progress.hpp"
+
+#include <aobest/io/trajectory_export.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+namespace {
+
+using namespace aobest;
+using namespace aobest::bench;
+
+int run(int argc, char** argv) {
+    if (argc < 2 || argv[1][0] == '-')
+        throw UsageError("usage: aobest-plan SCENE.json [--backend B] [--planner P] [--time S] [--seed S] "
+                         "[--threads T] [--rate HZ] [--rollouts M] [--out PREFIX]");
+    const std::string path = argv[1];
+    const Arguments args(argc - 1, argv + 1,
+                         {"--backend", "--planner", "--time", "--seed", "--threads", "--rate", "--rollouts", "--out"},
+                         {});
+    const SceneFile file = load_scene_file(path);
+    const std::string backend = args.text("--backend", file.task.dof == DofProjection::planar3 ? "analytic" : "bullet");
+    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1);
+    const auto runner = scene_file_runner(path, backend, threads);
+    if (!runner) throw UsageError("--backend: value '" + backend + "' is not a backend of this build");
+
+    QueryOptions options;
+    const std::string planner = args.text("--planner", "ao-best");
+    options.planner = planner == "est" ? PlannerKind::est : planner == "best" ? PlannerKind::best : PlannerKind::ao_best;
+    if (planner != "est" && planner != "best" && planner != "ao-best")
+        throw UsageError("--planner: value '" + planner + "' is not one of est, best, ao-best");
+    options.particles = file.particles;
+    options.time_s = args.positive("--time", file.time_budget_s);
+    options.rollouts = args.count("--rollouts", 200);
+    const std::uint64_t seed = args.count("--seed", 1);
+    const double rate = args.positive("--rate", 200.0);
+    const std::string prefix = args.text("--out", runner->scene + "-plan");
+
+    const TerminalProgress progress;
+    const QueryRecord record = runner->run(options, seed, progress.line(planner + " " + runner->scene, 0, 1, 0));
+    progress.clear();
+    if (!record.solved) {
+        std::printf("%s: no plan within %.3g s (%zu iterations, %zu nodes)\n", runner->scene.c_str(), options.time_s,
+                    record.iterations, record.nodes);
+        return 1;
+    }
+    const auto samples =
+        resample_set_points(SetPoint{file.task.start, Twist::Zero()}, record.controls, file.time_step_s, rate);
+    const TrajectoryMetadata metadata{
+        {"scene", runner->scene},
+        {"scene_file", path},
+        {"backend", backend},
+        {"planner", planner},
+        {"seed", std::to_string(seed)},
+        {"particles", std::to_string(options.planner == PlannerKind::est ? 1 : options.particles)},
+        {"cost", detail::describe(record.cost)},
+        {"duration_s", detail::describe(record.plan_duration_s)},
+        {"rate_hz", detail::describe(rate)},
+        {"rollout_success", detail::describe(record.eval_success)},
+    };
+    for (const auto& [extension, write] :
+         {std::pair{".csv", &write_trajectory_csv}, std::pair{".json", &write_trajectory_json}}) {
+        std::ofstream out(prefix + extension);
+        if (!out) throw UsageError("--out: cannot write '" + prefix + extension + "'");
+        write(out, samples, metadata);
+    }
+    std::printf("%s on %s, %s: cost %.4f, %.2f s of motion, first plan after %.2f s, rollout success %.1f %%\n"
+                "wrote %s.csv and %s.json (%zu samples at %.0f Hz)\n",
+                runner->scene.c_str(), backend.c_str(), planner.c_str(), record.cost, record.plan_duration_s,
+                record.time_to_first_s, 100.0 * record.eval_success, prefix.c_str(), prefix.c_str(), samples.size(),
+                rate);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return guarded_main("aobest-plan", [&] { return run(argc, argv); });
+}
