@@ -16,6 +16,7 @@
 #include <aobest/aobest.hpp>
 
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 
 namespace {
@@ -98,6 +99,32 @@ Figures measure(const Engine& engine, AssemblyTask task, std::size_t particles, 
     return {median(free_runs), median(contact_runs), median(expansion_runs), median(overhead_runs)};
 }
 
+// B-EST for a fixed number of iterations with 1 and with 2 threads: the
+// speed-up, and whether both grew the same tree (node count and the bits
+// of every node's cost).
+template <class Engine>
+void thread_speedup(const char* backend, const Engine& engine, AssemblyTask task, std::size_t iterations) {
+    double seconds[2] = {0, 0};
+    std::vector<double> costs[2];
+    for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
+        task.assembly.threads = threads;
+        const AssemblyDynamics<Engine> dyn(engine, task.assembly);
+        auto planner = make_best(dyn, task, task.start_belief(10, 5), 5);
+        Termination stop = Termination::after_iterations(iterations);
+        const auto t0 = Clock::now();
+        while (!stop.reached(planner.iterations()))
+            if (planner.plan(stop).solved()) break;
+        seconds[threads - 1] = seconds_since(t0);
+        for (const auto& node : planner.tree().nodes()) costs[threads - 1].push_back(node.cost);
+    }
+    const bool same = costs[0].size() == costs[1].size() &&
+                      std::memcmp(costs[0].data(), costs[1].data(), costs[0].size() * sizeof(double)) == 0;
+    std::printf("%-9s B-EST N = 10, %zu iterations: 1 thread %.2f s, 2 threads %.2f s, speed-up %.2fx, "
+                "same tree: %s (%zu nodes)\n",
+                backend, iterations, seconds[0], seconds[1], seconds[0] / seconds[1], same ? "yes" : "NO",
+                costs[0].size());
+}
+
 void print(const char* backend, const char* scene, std::size_t n, const Figures& f) {
     std::printf("%-9s %-8s %3zu %14.3g %14.3g %12.1f %9.1f %%\n", backend, scene, n, f.free_steps, f.contact_steps,
                 f.expansions, 100.0 * f.overhead);
@@ -119,7 +146,11 @@ int run(int argc, char** argv) {
               measure(bullet::BulletEngine(bullet::scene_from(peg)), peg.task, n, seconds, repeats));
 #endif
     std::printf("steps/s: particle-steps of 1 ms per second, one thread; overhead: planning time outside the "
-                "physics step\n");
+                "physics step\n\n");
+    thread_speedup("analytic", analytic::PlanarBoxEngine(toy.scene), toy.task, 3000);
+#ifdef AOBEST_BENCH_WITH_BULLET
+    thread_speedup("bullet", bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 1000);
+#endif
     return 0;
 }
 

@@ -101,8 +101,8 @@ public:
                     if (stop.reached(iterations_)) return failure(stop);
                     last = expand(*last, halt, cost_bound, min_alive);
                     if (!last) break;
+                    if (goal_.contains(tree_[*last].belief)) return extract(*last, stop);
                 }
-                if (last && goal_.contains(tree_[*last].belief)) return extract(*last, stop);
             }
         }
         return failure(stop);
