@@ -174,8 +174,10 @@ inline DofProjection read_dof(ObjectReader& root) {
     AssemblyTask& task = scene.task;
     const json::Value empty{json::Object{}, 0};
     detail::ObjectReader root(doc, "", lines, source);
-    if (const json::Value* name = root.get("name"); name != nullptr && name->is_string())
+    if (const json::Value* name = root.get("name")) {
+        if (!name->is_string()) root.fail("name", *name, "must be a string");
         task.name = std::get<std::string>(name->data);
+    }
     task.dof = detail::read_dof(root);
     task.sampler.dof = task.dof;
     root.number("time_step_s", scene.time_step_s);
