@@ -23,7 +23,6 @@ namespace aobest::bench {
 struct SceneRunner {
     std::string scene;
     std::string backend;
-    AssemblyTask task;
     std::function<QueryRecord(const QueryOptions&, std::uint64_t seed, const ProgressLine&)> run;
 };
 
@@ -37,7 +36,7 @@ struct SceneEntry {
 template <class Dynamics>
 SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Dynamics dynamics) {
     auto shared = std::make_shared<const Dynamics>(std::move(dynamics));
-    SceneRunner runner{std::move(scene), std::move(backend), task, {}};
+    SceneRunner runner{std::move(scene), std::move(backend), {}};
     runner.run = [shared, task](const QueryOptions& options, std::uint64_t seed, const ProgressLine& progress) {
         return run_query(*shared, task, options, seed, progress);
     };
