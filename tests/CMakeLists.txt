@@ -25,6 +25,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/sampling/random.cpp
     unit/sampling/grid_cell_map.cpp
     unit/sampling/piecewise_linear_velocity.cpp
+    unit/sampling/normal_quantile.cpp
     unit/belief/particle_belief.cpp
     unit/cost/spring_work.cpp
     unit/models/impedance.cpp

@@ -25,4 +25,14 @@ concept ApproachableGoal = GoalRegion<G, B> && requires(const G& goal, const B& 
     { goal.near(belief) } -> std::convertible_to<bool>;
 };
 
+/// Refinement `GuidedGoal`: `distance(belief)` >= 0 estimates how far the
+/// belief is from the goal (0 once the particles are inside, rest aside).
+/// B-EST expands the closest nodes more often (goal bias, after the guided
+/// EST the paper cites, Phillips et al. 2004); completeness still comes from
+/// the uniform cell draws.
+template <class G, class B>
+concept GuidedGoal = GoalRegion<G, B> && requires(const G& goal, const B& belief) {
+    { goal.distance(belief) } -> std::convertible_to<double>;
+};
+
 }  // namespace aobest

@@ -164,6 +164,17 @@ inline DofProjection read_dof(ObjectReader& root) {
     root.fail("dof", *v, "must be one of \"3d\", \"5d\", \"6d\"");
 }
 
+inline void read_belief_sampling(ObjectReader& planner, BeliefSampling& out) {
+    const json::Value* v = planner.get("belief_sampling");
+    if (v == nullptr) return;
+    for (const BeliefSampling s : {BeliefSampling::independent, BeliefSampling::stratified})
+        if (v->is_string() && std::get<std::string>(v->data) == to_string(s)) {
+            out = s;
+            return;
+        }
+    planner.fail(planner.field("belief_sampling"), *v, "must be \"independent\" or \"stratified\"");
+}
+
 }  // namespace detail
 
 /// Reads a scene from parsed JSON; `source` names the file in errors.
@@ -255,6 +266,9 @@ inline DofProjection read_dof(ObjectReader& root) {
     planner.number("min_surviving_fraction", task.planner.min_surviving_fraction);
     planner.number("max_plan_duration_s", task.planner.max_plan_duration_s);
     planner.number("cost_cells", task.planner.cost_cells);
+    planner.number("goal_bias", task.planner.goal_bias);
+    planner.count("guide_nodes", task.planner.guide_nodes);
+    detail::read_belief_sampling(planner, task.belief_sampling);
     planner.number("time_rate_W", task.time_rate_W);
     planner.finish();
     root.finish();

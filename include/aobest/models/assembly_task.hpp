@@ -25,6 +25,8 @@ struct AssemblyTask {
     Pose start;                  ///< set point at the start (nominal object pose, at rest)
     GoalBallParams goal;
     GraspNoise noise;
+    /// How B-EST's N grasps are drawn (Monte-Carlo rollouts are always independent).
+    BeliefSampling belief_sampling = BeliefSampling::stratified;
     DofProjection dof = DofProjection::planar3;
     AssemblyParams assembly;
     double time_rate_W = 0.01;   ///< l_min of the spring-work cost
@@ -39,7 +41,7 @@ struct AssemblyTask {
     [[nodiscard]] ParticleBelief start_belief(std::size_t particles, std::uint64_t seed, bool nominal = false) const {
         if (nominal) return nominal_start_belief(start);
         Rng rng(seed);
-        return sample_start_belief(start, noise, dof, particles, rng);
+        return sample_start_belief(start, noise, dof, particles, rng, belief_sampling);
     }
 };
 

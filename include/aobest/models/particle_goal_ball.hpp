@@ -14,8 +14,11 @@
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/errors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <vector>
 
 namespace aobest {
 
@@ -68,6 +71,21 @@ public:
                          ? 1U
                          : 0U;
         return close >= required(belief.particle_count());
+    }
+
+    /// The distance within which the required share of the particles lies
+    /// (removed particles are infinitely far): below `radius_m` the belief is
+    /// in the goal but for rest (models `GuidedGoal`).
+    [[nodiscard]] double distance(const ParticleBelief& belief) const {
+        std::vector<double> d;
+        d.reserve(belief.particle_count());
+        for (const auto& p : belief.particles)
+            d.push_back(p.alive ? pose_distance(p.pose, params_.goal, params_.rotation_length_m)
+                                : std::numeric_limits<double>::infinity());
+        if (d.empty()) return std::numeric_limits<double>::infinity();
+        const auto k = d.begin() + static_cast<std::ptrdiff_t>(required(d.size()) - 1);
+        std::nth_element(d.begin(), k, d.end());
+        return *k;
     }
 
     /// The least number of the N particles that must reach the ball.

@@ -19,6 +19,13 @@
 // iteration and checked by isValid like any other; the plan then ends with
 // the robot at rest.
 //
+// A second one: when the goal can say how far a belief is from it
+// (`GuidedGoal`), a share `goal_bias` of the parents is drawn from the
+// `guide_nodes` closest nodes instead of through the cells (guided EST,
+// Phillips et al. 2004, which the paper cites for sampleWeighted). The cells
+// keep the tree spreading; the guide pushes the cloud on once part of it
+// has found its way in.
+//
 // Standard EST is this planner with a one-particle belief (the nominal grasp).
 // All randomness comes from the planner's own Rng, drawn on the calling
 // thread, so a seed and an iteration budget fix the tree.
@@ -28,6 +35,7 @@
 #include "aobest/concepts/dynamics_backend.hpp"
 #include "aobest/concepts/goal_region.hpp"
 #include "aobest/errors.hpp"
+#include "aobest/planners/closest_nodes.hpp"
 #include "aobest/planners/plan.hpp"
 #include "aobest/planners/search_tree.hpp"
 #include "aobest/planners/termination.hpp"
@@ -51,9 +59,17 @@ struct BestParams {
     double max_plan_duration_s = 30.0;
     /// Resolution of the cost axis AO-x adds: cell size = bound / cost_cells, > 0.
     double cost_cells = 8.0;
+    /// Share of the parents drawn from the nodes closest to the goal, in [0, 1).
+    double goal_bias = 0.1;
+    /// How many of the closest nodes the goal bias draws from, >= 1.
+    std::size_t guide_nodes = 8;
 
     void validate() const {
         require_in_left_open("planner.min_surviving_fraction", min_surviving_fraction, 0.0, 1.0);
+        require_non_negative("planner.goal_bias", goal_bias);
+        if (!(goal_bias < 1.0))
+            detail::refuse("planner.goal_bias", detail::describe(goal_bias), "must be < 1: the cells keep the tree complete");
+        require_nonzero_count("planner.guide_nodes", guide_nodes);
         require_positive("planner.max_plan_duration_s", max_plan_duration_s);
         require_positive("planner.cost_cells", cost_cells);
     }
@@ -73,7 +89,7 @@ public:
          std::uint64_t seed)
         : dynamics_(std::move(dynamics)), goal_(std::move(goal)), sampler_(std::move(sampler)),
           cells_(std::move(cells)), params_(params), rng_(seed), workspace_(dynamics_.make_workspace()),
-          start_(std::move(start)) {
+          start_(std::move(start)), closest_(params.guide_nodes) {
         params.validate();
         if (start_.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
         restart();
@@ -88,7 +104,7 @@ public:
         if (tree_.size() == 1 && cost_bound > 0.0 && goal_.contains(tree_[0].belief)) return extract(0, stop);
         while (!stop.reached(iterations_)) {
             stop.report(iterations_ + 1, tree_.size());
-            const std::size_t parent = cells_.sample(rng_);
+            const std::size_t parent = sample_parent();
             const control_type u = sampler_.sample(tree_[parent].belief, rng_);
             const auto node = expand(parent, u, cost_bound, min_alive);
             if (!node) continue;
@@ -132,6 +148,20 @@ public:
     [[nodiscard]] const belief_type& start() const noexcept { return start_; }
 
 private:
+    // sampleWeighted of Algorithm 1, with the goal bias when the goal guides.
+    std::size_t sample_parent() {
+        if constexpr (GuidedGoal<Goal, belief_type>) {
+            if (params_.goal_bias > 0.0 && rng_.uniform() < params_.goal_bias && !closest_.empty())
+                return closest_.sample(rng_);
+        }
+        return cells_.sample(rng_);
+    }
+
+    void file(std::size_t node) {
+        cells_.insert(node, tree_[node].belief.projection(), tree_[node].cost);
+        if constexpr (GuidedGoal<Goal, belief_type>) closest_.offer(node, goal_.distance(tree_[node].belief));
+    }
+
     // integrate + isValid + append of Algorithm 1 for one control; counts an
     // iteration. Returns the new node, or nothing when isValid rejects it.
     std::optional<std::size_t> expand(std::size_t parent, const control_type& u, double cost_bound,
@@ -146,7 +176,7 @@ private:
             time > params_.max_plan_duration_s)
             return std::nullopt;
         const std::size_t node = tree_.add(child_, u, parent, cost, time);
-        cells_.insert(node, tree_[node].belief.projection(), cost);
+        file(node);
         return node;
     }
 
@@ -160,8 +190,8 @@ private:
 
     void refile() {
         cells_.clear();
-        for (std::size_t i = 0; i < tree_.size(); ++i)
-            cells_.insert(i, tree_[i].belief.projection(), tree_[i].cost);
+        closest_.clear();
+        for (std::size_t i = 0; i < tree_.size(); ++i) file(i);
     }
 
     plan_type extract(std::size_t leaf, const Termination& stop) const {
@@ -192,6 +222,7 @@ private:
     belief_type start_;
     tree_type tree_;
     belief_type child_;
+    detail::ClosestNodes closest_;
     std::size_t iterations_ = 0;
 };
 

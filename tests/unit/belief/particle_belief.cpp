@@ -3,7 +3,9 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace aobest;
 
@@ -64,4 +66,48 @@ TEST_CASE("bitwise equality sees a one-ulp difference") {
     CHECK(bitwise_equal(a, b));
     b.particles[3].twist[4] = std::nextafter(0.0, 1.0);
     CHECK_FALSE(bitwise_equal(a, b));
+}
+
+TEST_CASE("a stratified belief puts exactly one particle in each of the N equiprobable strata of every free axis") {
+    const GraspNoise noise{.translation_sigma_m = 0.0025, .rotation_sigma_rad = 0.015};
+    const Pose start{Vector3(0.0, 0.0, 0.1), Eigen::Quaterniond::Identity()};
+    for (const std::size_t n : {1U, 7U, 10U}) {
+        CAPTURE(n);
+        Rng rng(n);
+        const ParticleBelief b =
+            sample_start_belief(start, noise, DofProjection::spatial5, n, rng, BeliefSampling::stratified);
+        REQUIRE(b.particle_count() == n);
+        // Axes 0-2 translate; 3 and 4 rotate about x and y; the peg spin (z) is locked in 5 DoF.
+        for (int axis = 0; axis < 5; ++axis) {
+            CAPTURE(axis);
+            std::vector<int> hits(n, 0);
+            for (const auto& p : b.particles) {
+                const double value = axis < 3 ? p.grasp_error.position[axis] / noise.translation_sigma_m
+                                              : rotation_log(p.grasp_error.orientation)[axis - 3] / noise.rotation_sigma_rad;
+                const double cdf = 0.5 * std::erfc(-value / std::sqrt(2.0));
+                ++hits[std::min(n - 1, static_cast<std::size_t>(cdf * static_cast<double>(n)))];
+                REQUIRE(pose_distance(controlled_frame(p), start, 1.0) < 1e-12);
+            }
+            for (const int h : hits) CHECK(h == 1);
+        }
+        for (const auto& p : b.particles) CHECK(rotation_log(p.grasp_error.orientation).z() == 0.0);
+    }
+}
+
+TEST_CASE("stratified draws are still draws of the noise: the spread over many beliefs matches sigma") {
+    const GraspNoise noise{.translation_sigma_m = 0.0025, .rotation_sigma_rad = 0.015};
+    Rng rng(4);
+    double sx = 0.0, sr = 0.0;
+    std::size_t count = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const ParticleBelief b =
+            sample_start_belief(Pose{}, noise, DofProjection::planar3, 10, rng, BeliefSampling::stratified);
+        for (const auto& p : b.particles) {
+            sx += p.grasp_error.position.x() * p.grasp_error.position.x();
+            sr += rotation_log(p.grasp_error.orientation).y() * rotation_log(p.grasp_error.orientation).y();
+            ++count;
+        }
+    }
+    CHECK(std::sqrt(sx / static_cast<double>(count)) == doctest::Approx(0.0025).epsilon(0.02));
+    CHECK(std::sqrt(sr / static_cast<double>(count)) == doctest::Approx(0.015).epsilon(0.02));
 }

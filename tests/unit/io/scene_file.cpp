@@ -72,6 +72,13 @@ TEST_CASE("a scene file's errors name the field, the file and line, and the valu
     text = minimal;
     text.insert(text.rfind('}'), ",\n  \"limits\": {\"max_force_N\": -30}\n");
     CHECK(refusal(text) == "aobest: limits.max_force_N: value -30 must be > 0 (bad.json:7)");
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"belief_sampling\": \"lhs\"}\n");
+    CHECK(refusal(text) ==
+          "aobest: planner.belief_sampling: value \"lhs\" must be \"independent\" or \"stratified\" (bad.json:7)");
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"goal_bias\": 1}\n");
+    CHECK(refusal(text).find("planner.goal_bias: value 1 must be < 1") != std::string::npos);
     CHECK(refusal(R"({"dof": "4d"})") == "aobest: dof: value \"4d\" must be one of \"3d\", \"5d\", \"6d\" (bad.json:1)");
     CHECK(refusal(R"({"dof": "3d", "part": {"boxes": []}})").find("part.boxes: value [] must hold at least one box") !=
           std::string::npos);

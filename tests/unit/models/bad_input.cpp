@@ -47,6 +47,17 @@ TEST_CASE("gamma outside the left-open unit interval") {
     }
 }
 
+TEST_CASE("goal bias of 1 or more, negative or NaN, and no guide nodes") {
+    for (const double bias : {1.0, -0.1, not_a_number}) {
+        BestParams params;
+        params.goal_bias = bias;
+        refused([&] { params.validate(); }, "planner.goal_bias", detail::describe(bias).c_str());
+    }
+    BestParams params;
+    params.guide_nodes = 0;
+    refused([&] { params.validate(); }, "planner.guide_nodes", "0");
+}
+
 TEST_CASE("NaN in a pose") {
     Pose start;
     start.position.z() = not_a_number;

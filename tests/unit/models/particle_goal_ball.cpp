@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 using namespace aobest;
 
 namespace {
@@ -57,4 +59,22 @@ TEST_CASE("rotation counts through the rotation length") {
     CHECK(goal.reached(p));
     p.pose.orientation = rotation_about_y(0.06);  // 1.2 mm
     CHECK_FALSE(goal.reached(p));
+}
+
+TEST_CASE("the goal distance is the distance within which the required share of the particles lies") {
+    GoalBallParams params;
+    params.fraction = 0.5;
+    const ParticleGoalBall goal(params);
+    ParticleBelief b;
+    Particle p;
+    for (const double z : {0.004, 0.001, 0.003, 0.002}) {
+        p.pose.position = Vector3(0.0, 0.0, z);
+        b.particles.push_back(p);
+    }
+    CHECK(goal.distance(b) == doctest::Approx(0.002));  // 2 of 4 within 2 mm
+    b.particles[1].alive = false;                       // removed: infinitely far
+    CHECK(goal.distance(b) == doctest::Approx(0.003));
+    b.particles[3].alive = false;
+    b.particles[2].alive = false;
+    CHECK(std::isinf(goal.distance(b)));
 }

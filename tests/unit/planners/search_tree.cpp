@@ -1,6 +1,10 @@
+#include "aobest/planners/closest_nodes.hpp"
 #include "aobest/planners/search_tree.hpp"
 
 #include <doctest/doctest.h>
+
+#include <limits>
+#include <set>
 
 using namespace aobest;
 
@@ -21,4 +25,25 @@ TEST_CASE("pruning keeps cheap nodes with kept parents and compacts indices") {
     CHECK(tree[3].belief == 5);
     CHECK(tree[3].parent == 1);
     CHECK(tree.path_to(3) == std::vector<std::size_t>{0, 1, 3});
+}
+
+TEST_CASE("the goal bias keeps the k closest nodes, older first on ties, and never a NaN") {
+    detail::ClosestNodes closest(3);
+    CHECK(closest.empty());
+    closest.offer(0, 0.05);
+    closest.offer(1, std::numeric_limits<double>::quiet_NaN());
+    closest.offer(2, 0.01);
+    closest.offer(3, 0.03);
+    closest.offer(4, 0.02);
+    closest.offer(5, 0.02);
+    closest.offer(6, 0.09);
+    closest.offer(7, 0.02);  // ties with 4 and 5, which are older and stay
+    REQUIRE(closest.size() == 3);
+    CHECK(closest.closest_distance() == 0.01);
+    Rng rng(1);
+    std::set<std::size_t> drawn;
+    for (int i = 0; i < 200; ++i) drawn.insert(closest.sample(rng));
+    CHECK(drawn == std::set<std::size_t>{2, 4, 5});
+    closest.clear();
+    CHECK(closest.empty());
 }

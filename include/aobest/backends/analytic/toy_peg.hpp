@@ -34,6 +34,8 @@ struct ToyPeg {
     constexpr double hole_width = 0.0105;
     constexpr double hole_depth = 0.025;
     constexpr double block = 0.060;  // half-width of the whole fixture
+    constexpr double floor_half = 0.005;
+    constexpr double floor_centre_z = -0.030;  // -(hole_depth + floor_half), written so toy-peg.json holds the same bits
 
     ToyPeg toy;
     PlanarBoxScene& scene = toy.scene;
@@ -43,7 +45,7 @@ struct ToyPeg {
     scene.obstacles = {
         {{-(0.5 * hole_width + side_half), -0.5 * hole_depth}, {side_half, 0.5 * hole_depth}},
         {{+(0.5 * hole_width + side_half), -0.5 * hole_depth}, {side_half, 0.5 * hole_depth}},
-        {{0.0, -hole_depth - 0.005}, {block, 0.005}},
+        {{0.0, floor_centre_z}, {block, floor_half}},
     };
 
     AssemblyTask& task = toy.task;
