@@ -47,8 +47,9 @@ aobest_add_test_executable(aobest-analytic-tests
     backends/analytic/toy_peg.cpp)
 
 if(TARGET aobest::bullet)
-    aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp)
+    aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
+    target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
 
 add_subdirectory(static/compile_fail)
