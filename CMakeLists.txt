@@ -27,7 +27,7 @@ target_compile_features(aobest_core INTERFACE cxx_std_20)
 target_link_libraries(aobest_core INTERFACE Eigen3::Eigen Threads::Threads)
 
 # aobest::bullet: the Bullet backend, over Debian's double-precision Bullet
-# (pkg-config module bullet-float64). Only when it is found.
+# (pkg-config module bullet-float64) and tinyobjloader. Only when both are found.
 if(AOBEST_WITH_BULLET)
     include(cmake/aobest-bullet.cmake)
     aobest_find_bullet()
@@ -35,7 +35,9 @@ if(AOBEST_WITH_BULLET)
         add_library(aobest_bullet INTERFACE)
         add_library(aobest::bullet ALIAS aobest_bullet)
         set_target_properties(aobest_bullet PROPERTIES EXPORT_NAME bullet)
-        target_link_libraries(aobest_bullet INTERFACE aobest_core PkgConfig::AOBEST_BULLET)
+        target_link_libraries(aobest_bullet INTERFACE aobest_core PkgConfig::AOBEST_BULLET tinyobjloader::tinyobjloader)
+    else()
+        message(STATUS "aobest: no aobest::bullet (needs libbullet-dev and libtinyobjloader-dev)")
     endif()
 endif()
 

@@ -1,5 +1,5 @@
 # The `bullet` component of the installed aobest package: aobest::bullet,
-# over Debian's double-precision Bullet found with pkg-config.
+# over Debian's double-precision Bullet found with pkg-config, and tinyobjloader.
 include("${CMAKE_CURRENT_LIST_DIR}/aobest-bullet.cmake")
 aobest_find_bullet()
 if(AOBEST_BULLET_FOUND)
@@ -7,5 +7,5 @@ if(AOBEST_BULLET_FOUND)
     set(aobest_bullet_FOUND TRUE)
 else()
     set(aobest_bullet_FOUND FALSE)
-    set(aobest_NOT_FOUND_MESSAGE "aobest: component 'bullet' needs Bullet's bullet-float64 pkg-config module (libbullet-dev)")
+    set(aobest_NOT_FOUND_MESSAGE "aobest: component 'bullet' needs Bullet's bullet-float64 pkg-config module (libbullet-dev) and tinyobjloader (libtinyobjloader-dev)")
 endif()

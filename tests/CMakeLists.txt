@@ -47,7 +47,8 @@ aobest_add_test_executable(aobest-analytic-tests
     backends/analytic/toy_peg.cpp)
 
 if(TARGET aobest::bullet)
-    aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp)
+    aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
+        backends/bullet/meshes.cpp)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()

@@ -1,6 +1,6 @@
 #pragma once
 // Scene files: one JSON document holding an assembly problem — geometry
-// (boxes), start and goal, uncertainty, gains, wrench limits, DoF projection
+// (boxes and mesh files), start and goal, uncertainty, gains, wrench limits, DoF projection
 // and the planner's budget. The format is documented in docs/scene-files.md;
 // the member names are those of the C++ parameter structs, so an error
 // names the same field either way. A malformed or physically invalid file is
@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <string>
@@ -29,25 +30,41 @@ struct ContactSettings {
     int solver_iterations = 10;   ///< constraint solver iterations (Bullet), >= 1
 };
 
+/// A mesh file placed in the part's or the environment's frame; its pieces
+/// are read by the backend that uses them (see io/obj_mesh.hpp).
+struct MeshRef {
+    std::string path;    ///< resolved against the scene file's directory
+    double scale = 1.0;  ///< file units to metres (0.001 for millimetres), > 0
+    Pose pose;
+    std::string field;   ///< where it was given, e.g. "part.meshes[0]", for errors
+};
+
 struct SceneFile {
     std::string source;                 ///< the file it was read from
     AssemblyTask task;
     std::vector<Box> part;              ///< the grasped part, boxes in its centre-of-mass frame
     double part_mass_kg = 0.1;
     ApparentInertia apparent_inertia;
+    std::vector<MeshRef> part_meshes;   ///< more of the part, as convex pieces
     std::vector<Box> environment;       ///< the static geometry
+    std::vector<MeshRef> environment_meshes;
     double time_step_s = 1e-3;
     ContactSettings contact;
     std::size_t particles = 10;         ///< N of B-EST
     double time_budget_s = 60.0;        ///< planning budget per query
 
-    /// The driven body: the part as a solid box of its bounding extents, plus
+    /// The driven body: the part as a solid box of its bounding extents
+    /// (boxes and the vertices of its mesh pieces, in the part frame), plus
     /// the robot's apparent inertia.
-    [[nodiscard]] RigidInertia driven_inertia() const {
+    [[nodiscard]] RigidInertia driven_inertia(const std::vector<Vector3>& mesh_points = {}) const {
         Vector3 lo = Vector3::Constant(1e300), hi = Vector3::Constant(-1e300);
         for (const Box& b : part) {
             lo = lo.cwiseMin(b.pose.position - b.half_extents);
             hi = hi.cwiseMax(b.pose.position + b.half_extents);
+        }
+        for (const Vector3& p : mesh_points) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
         }
         return driven_body(solid_box(part_mass_kg, hi - lo), apparent_inertia);
     }
@@ -156,6 +173,30 @@ inline std::vector<Box> read_boxes(ObjectReader& parent, const std::string& key)
     return boxes;
 }
 
+inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string& key, const std::string& source) {
+    std::vector<MeshRef> meshes;
+    const json::Value* v = parent.get(key);
+    if (v == nullptr) return meshes;
+    const auto* items = std::get_if<json::Array>(&v->data);
+    if (items == nullptr) parent.fail(parent.field(key), *v, "must be an array of meshes");
+    for (std::size_t i = 0; i < items->size(); ++i) {
+        MeshRef m;
+        m.field = parent.field(key) + "[" + std::to_string(i) + "]";
+        ObjectReader mesh = parent.child((*items)[i], m.field);
+        const json::Value* path = mesh.get("path");
+        if (path == nullptr || !path->is_string())
+            mesh.fail(mesh.field("path"), path != nullptr ? *path : (*items)[i], "must be a file name (a string)");
+        const std::filesystem::path file = std::get<std::string>(path->data);
+        m.path = (file.is_relative() ? std::filesystem::path(source).parent_path() / file : file).string();
+        mesh.number("scale", m.scale);
+        if (!(m.scale > 0.0) || !std::isfinite(m.scale)) mesh.fail(mesh.field("scale"), *mesh.get("scale"), "must be > 0");
+        mesh.pose(m.pose);
+        mesh.finish();
+        meshes.push_back(std::move(m));
+    }
+    return meshes;
+}
+
 inline DofProjection read_dof(ObjectReader& root) {
     const json::Value* v = root.get("dof");
     if (v == nullptr) return DofProjection::spatial6;
@@ -196,6 +237,7 @@ inline void read_belief_sampling(ObjectReader& planner, BeliefSampling& out) {
     auto part = root.object("part", empty);
     part.number("mass_kg", scene.part_mass_kg);
     scene.part = detail::read_boxes(part, "boxes");
+    scene.part_meshes = detail::read_meshes(part, "meshes", source);
     part.finish();
     auto apparent = root.object("apparent_inertia", empty);
     apparent.number("mass_kg", scene.apparent_inertia.mass_kg);
@@ -203,6 +245,7 @@ inline void read_belief_sampling(ObjectReader& planner, BeliefSampling& out) {
     apparent.finish();
     auto environment = root.object("environment", empty);
     scene.environment = detail::read_boxes(environment, "boxes");
+    scene.environment_meshes = detail::read_meshes(environment, "meshes", source);
     environment.finish();
 
     auto start = root.object("start", empty);
@@ -276,8 +319,10 @@ inline void read_belief_sampling(ObjectReader& planner, BeliefSampling& out) {
     // Physical validity, through the same checks the C++ structs make; the
     // error gets the file and line of the field it names.
     try {
-        if (scene.part.empty()) detail::refuse("part.boxes", "[]", "must hold at least one box");
-        if (scene.environment.empty()) detail::refuse("environment.boxes", "[]", "must hold at least one box");
+        if (scene.part.empty() && scene.part_meshes.empty())
+            detail::refuse("part.boxes", "[]", "must hold at least one box when part.meshes is empty");
+        if (scene.environment.empty() && scene.environment_meshes.empty())
+            detail::refuse("environment.boxes", "[]", "must hold at least one box when environment.meshes is empty");
         for (const auto* list : {&scene.part, &scene.environment})
             for (std::size_t i = 0; i < list->size(); ++i)
                 for (int a = 0; a < 3; ++a)

@@ -41,6 +41,13 @@ TEST_CASE("the shipped scene files load") {
         CHECK(scene.part.size() == 1);
         CHECK(scene.environment.size() >= 3);
     }
+    const SceneFile mesh = load_scene_file(shipped("peg-3d-mesh"));
+    REQUIRE(mesh.part_meshes.size() == 1);
+    CHECK(mesh.part_meshes[0].scale == 0.001);
+    CHECK(mesh.part_meshes[0].field == "part.meshes[0]");
+    // Relative paths are resolved against the scene file's directory.
+    CHECK(mesh.part_meshes[0].path == std::string(AOBEST_SCENE_DIR) + "/meshes/peg.obj");
+    CHECK(mesh.environment_meshes.size() == 1);
     CHECK(load_scene_file(shipped("peg-5d")).task.dof == DofProjection::spatial5);
 }
 
@@ -97,4 +104,11 @@ TEST_CASE("a malformed scene file is refused with its line") {
     } catch (const json::ParseError& e) {
         CHECK(std::string(e.what()) == "broken.json:2: expected a member name in double quotes");
     }
+}
+
+TEST_CASE("the analytic backend refuses a scene with meshes, naming the field") {
+    CHECK_THROWS_WITH_AS((void)analytic::scene_from(load_scene_file(shipped("peg-3d-mesh"))),
+                         doctest::Contains("part.meshes: value "), InvalidInput);
+    CHECK_THROWS_WITH_AS((void)analytic::scene_from(load_scene_file(shipped("peg-3d-mesh"))),
+                         doctest::Contains("the analytic backend takes boxes only"), InvalidInput);
 }

@@ -23,11 +23,14 @@
 #include "aobest/concepts/contact_engine.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
+#include "aobest/geometry/convex_piece.hpp"
 #include "aobest/geometry/dof.hpp"
 #include "aobest/geometry/pose.hpp"
 
+#include <Eigen/SVD>
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
+#include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -50,15 +53,19 @@ struct ContactParams {
 
 struct BulletScene {
     std::vector<Box> object;          ///< the moving part, boxes in its CoM frame (compound if several)
+    std::vector<ConvexPiece> object_pieces;  ///< and convex pieces, in the same frame
     RigidInertia inertia;             ///< driven body: part plus robot's apparent inertia
-    std::vector<Box> environment;     ///< the static geometry, not empty
+    std::vector<Box> environment;     ///< the static geometry (boxes and pieces), not empty
+    std::vector<ConvexPiece> environment_pieces;
     DofProjection dof = DofProjection::spatial6;
     double time_step_s = 1e-3;
     ContactParams contact;
 
     void validate() const {
-        auto check_boxes = [](const std::vector<Box>& boxes, const std::string& name) {
-            if (boxes.empty()) detail::refuse(name, "[]", "must hold at least one box");
+        auto check_boxes = [](const std::vector<Box>& boxes, const std::vector<ConvexPiece>& pieces,
+                              const std::string& name) {
+            if (boxes.empty() && pieces.empty()) detail::refuse(name, "[]", "must hold at least one box or piece");
+            for (std::size_t i = 0; i < pieces.size(); ++i) check_piece(pieces[i], name + "_pieces[" + std::to_string(i) + "]");
             for (std::size_t i = 0; i < boxes.size(); ++i) {
                 const std::string f = name + "[" + std::to_string(i) + "]";
                 require_finite_entries(f + ".pose.position", boxes[i].pose.position);
@@ -67,8 +74,8 @@ struct BulletScene {
                     require_positive(f + ".half_extents[" + std::to_string(a) + "]", boxes[i].half_extents[a]);
             }
         };
-        check_boxes(object, "scene.object");
-        check_boxes(environment, "scene.environment");
+        check_boxes(object, object_pieces, "scene.object");
+        check_boxes(environment, environment_pieces, "scene.environment");
         require_positive("scene.inertia.mass_kg", inertia.mass_kg);
         for (int a = 0; a < 3; ++a)
             require_positive("scene.inertia.principal_inertia_kgm2[" + std::to_string(a) + "]",
@@ -81,6 +88,26 @@ struct BulletScene {
             detail::refuse("scene.contact.solver_iterations", std::to_string(contact.solver_iterations),
                            "must be at least 1");
     }
+
+private:
+    // A piece must be finite and span a volume: its points' spread has no
+    // (numerically) zero direction.
+    static void check_piece(const ConvexPiece& piece, const std::string& field) {
+        require_finite_entries(field + ".pose.position", piece.pose.position);
+        require_finite_entries(field + ".pose.orientation", piece.pose.orientation.coeffs());
+        if (piece.vertices.size() < 4)
+            detail::refuse(field + ".vertices", std::to_string(piece.vertices.size()) + " points", "must be at least 4");
+        Eigen::Matrix<double, 3, Eigen::Dynamic> points(3, static_cast<Eigen::Index>(piece.vertices.size()));
+        for (std::size_t i = 0; i < piece.vertices.size(); ++i) {
+            require_finite_entries(field + ".vertices[" + std::to_string(i) + "]", piece.vertices[i]);
+            points.col(static_cast<Eigen::Index>(i)) = piece.vertices[i];
+        }
+        points.colwise() -= points.rowwise().mean();
+        const Vector3 spread = Eigen::JacobiSVD<Eigen::Matrix3d>(points * points.transpose()).singularValues();
+        if (!(spread[2] > 1e-12 * spread[0]))
+            detail::refuse(field + ".vertices", std::to_string(piece.vertices.size()) + " points",
+                           "are flat: a convex piece must span a volume");
+    }
 };
 
 namespace internal {
@@ -92,23 +119,48 @@ inline btTransform to_bt(const Pose& p) {
     return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), to_bt(p.position));
 }
 
-/// The shape of a list of boxes: one box at the identity directly (the
-/// fastest collision pairs), anything else as a compound whose children
-/// `children` keeps alive.
-inline std::unique_ptr<btCollisionShape> make_shape(const std::vector<Box>& boxes, double margin,
+/// A convex hull shape for `piece`. Bullet puts a hull's margin outside its
+/// points (a box's inside its extents), so the hull is first shrunk by the
+/// margin: a piece's surface is where its points say, as a box's is.
+inline std::unique_ptr<btCollisionShape> hull_shape(const ConvexPiece& piece, double margin) {
+    std::vector<double> coords;
+    coords.reserve(3 * piece.vertices.size());
+    for (const Vector3& v : piece.vertices) coords.insert(coords.end(), {v.x(), v.y(), v.z()});
+    btConvexHullComputer hull;
+    const double shrunk = hull.compute(coords.data(), 3 * static_cast<int>(sizeof(double)),
+                                       static_cast<int>(piece.vertices.size()), margin, 0.0);
+    if (!(shrunk >= margin) || hull.vertices.size() < 4)
+        detail::refuse("piece", std::to_string(piece.vertices.size()) + " points",
+                       "span less than the collision margin " + detail::describe(margin) + " m");
+    auto shape = std::make_unique<btConvexHullShape>();
+    for (int i = 0; i < hull.vertices.size(); ++i) shape->addPoint(hull.vertices[i], false);
+    shape->recalcLocalAabb();
+    shape->setMargin(margin);
+    return shape;
+}
+
+/// The shape of a list of boxes and convex pieces: one box at the identity
+/// directly (the fastest collision pairs), anything else as a compound whose
+/// children `children` keeps alive.
+inline std::unique_ptr<btCollisionShape> make_shape(const std::vector<Box>& boxes,
+                                                    const std::vector<ConvexPiece>& pieces, double margin,
                                                     std::vector<std::unique_ptr<btCollisionShape>>& children) {
     auto box_shape = [&](const Box& b) {
         auto s = std::make_unique<btBoxShape>(to_bt(b.half_extents));
         s->setMargin(margin);
         return s;
     };
-    const bool at_identity = boxes.size() == 1 && boxes[0].pose.position.isZero(0.0) &&
+    const bool at_identity = pieces.empty() && boxes.size() == 1 && boxes[0].pose.position.isZero(0.0) &&
                              boxes[0].pose.orientation.coeffs() == Eigen::Quaterniond::Identity().coeffs();
     if (at_identity) return box_shape(boxes[0]);
-    auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(boxes.size()));
+    auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(boxes.size() + pieces.size()));
     for (const Box& b : boxes) {
         children.push_back(box_shape(b));
         compound->addChildShape(to_bt(b.pose), children.back().get());
+    }
+    for (const ConvexPiece& p : pieces) {
+        children.push_back(hull_shape(p, margin));
+        compound->addChildShape(to_bt(p.pose), children.back().get());
     }
     compound->setMargin(margin);
     return compound;
@@ -136,17 +188,22 @@ public:
         // One static body per environment box: the broadphase culls the
         // boxes a particle is far from, and each near pair takes Bullet's
         // box-box algorithm (a single compound measured slower).
-        for (const Box& box : s.environment) {
-            environment_shapes_.push_back(internal::make_shape({Box{Pose{}, box.half_extents}}, s.contact.margin_m,
-                                                               children_));
+        // Convex pieces likewise, one static body each.
+        auto add_static = [&](std::unique_ptr<btCollisionShape> shape, const Pose& pose) {
+            environment_shapes_.push_back(std::move(shape));
             btRigidBody::btRigidBodyConstructionInfo env_info(0.0, nullptr, environment_shapes_.back().get());
             env_info.m_friction = s.contact.environment_friction;
-            env_info.m_startWorldTransform = internal::to_bt(box.pose);
+            env_info.m_startWorldTransform = internal::to_bt(pose);
             environment_.push_back(std::make_unique<btRigidBody>(env_info));
             world_->addRigidBody(environment_.back().get(), internal::environment_group, internal::object_group);
-        }
+        };
+        for (const Box& box : s.environment)
+            add_static(internal::make_shape({Box{Pose{}, box.half_extents}}, {}, s.contact.margin_m, children_),
+                       box.pose);
+        for (const ConvexPiece& piece : s.environment_pieces)
+            add_static(internal::hull_shape(ConvexPiece{Pose{}, piece.vertices}, s.contact.margin_m), piece.pose);
 
-        object_shape_ = internal::make_shape(s.object, s.contact.margin_m, children_);
+        object_shape_ = internal::make_shape(s.object, s.object_pieces, s.contact.margin_m, children_);
         const AxisMask free = free_axes(s.dof);
         bodies_.reserve(bodies);
         for (std::size_t k = 0; k < bodies; ++k) {

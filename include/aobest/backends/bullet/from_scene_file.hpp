@@ -1,16 +1,31 @@
 #pragma once
-// A Bullet scene from a scene file (io/scene_file.hpp).
+// A Bullet scene from a scene file (io/scene_file.hpp); mesh files are read
+// here, each object of an OBJ file one convex piece (io/obj_mesh.hpp).
 
 #include "aobest/backends/bullet/bullet_engine.hpp"
+#include "aobest/io/obj_mesh.hpp"
 #include "aobest/io/scene_file.hpp"
+
+#include <vector>
 
 namespace aobest::bullet {
 
 [[nodiscard]] inline BulletScene scene_from(const SceneFile& file) {
+    auto pieces = [](const std::vector<MeshRef>& meshes) {
+        std::vector<ConvexPiece> out;
+        for (const MeshRef& m : meshes)
+            for (ConvexPiece& p : read_obj_pieces(m.path, m.scale, m.pose, m.field)) out.push_back(std::move(p));
+        return out;
+    };
     BulletScene scene;
     scene.object = file.part;
-    scene.inertia = file.driven_inertia();
+    scene.object_pieces = pieces(file.part_meshes);
+    std::vector<Vector3> part_points;
+    for (const ConvexPiece& p : scene.object_pieces)
+        for (const Vector3& v : p.vertices) part_points.push_back(p.pose.position + p.pose.orientation * v);
+    scene.inertia = file.driven_inertia(part_points);
     scene.environment = file.environment;
+    scene.environment_pieces = pieces(file.environment_meshes);
     scene.dof = file.task.dof;
     scene.time_step_s = file.time_step_s;
     scene.contact.margin_m = file.contact.margin_m;

@@ -1,0 +1,61 @@
+#pragma once
+// Wavefront OBJ files as convex pieces, read with tinyobjloader (Debian's
+// libtinyobjloader-dev; the `aobest::bullet` target links it).
+//
+// Each object or group of the file (`o` / `g`) is one convex piece: its
+// collision shape is the convex hull of the vertices its faces use. A
+// concave part is brought as a decomposition into convex objects, e.g. the
+// output of V-HACD or a CAD export of the part's convex bodies, in one file.
+
+#include "aobest/errors.hpp"
+#include "aobest/geometry/convex_piece.hpp"
+
+#include <tiny_obj_loader.h>
+
+#include <cmath>
+#include <cstddef>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace aobest {
+
+/// The convex pieces of the OBJ file `path`, vertices multiplied by `scale`
+/// (1 for metres, 0.001 for millimetres) and placed at `pose`. Errors name
+/// `field`, the file and what is wrong with it.
+[[nodiscard]] inline std::vector<ConvexPiece> read_obj_pieces(const std::string& path, double scale, const Pose& pose,
+                                                             const std::string& field) {
+    if (!(scale > 0.0) || !std::isfinite(scale)) detail::refuse(field + ".scale", detail::describe(scale), "must be > 0");
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = false;
+    config.vertex_color = false;
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, config)) {
+        std::string why = reader.Error();
+        while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
+        detail::refuse(field + ".path", "\"" + path + "\"", "cannot be read as an OBJ file: " + why);
+    }
+    const auto& positions = reader.GetAttrib().vertices;
+    std::vector<ConvexPiece> pieces;
+    for (const auto& shape : reader.GetShapes()) {
+        std::set<int> used;
+        for (const auto& index : shape.mesh.indices) used.insert(index.vertex_index);
+        ConvexPiece piece{pose, {}};
+        for (const int v : used) {
+            const auto at = static_cast<std::size_t>(3 * v);
+            const Vector3 p(positions[at], positions[at + 1], positions[at + 2]);
+            if (!p.allFinite())
+                detail::refuse(field + ".path", "\"" + path + "\"", "has a non-finite vertex in object \"" + shape.name + "\"");
+            piece.vertices.push_back(scale * p);
+        }
+        if (piece.vertices.size() < 4)
+            detail::refuse(field + ".path", "\"" + path + "\"",
+                           "object \"" + shape.name + "\" has " + std::to_string(piece.vertices.size()) +
+                               " vertices: a convex piece needs at least 4 that span a volume");
+        pieces.push_back(std::move(piece));
+    }
+    if (pieces.empty()) detail::refuse(field + ".path", "\"" + path + "\"", "holds no faces");
+    return pieces;
+}
+
+}  // namespace aobest
