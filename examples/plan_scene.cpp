@@ -9,11 +9,9 @@
 #include "cli.hpp"
 #include "scenes.hpp"
 #include "terminal_progress.hpp"
-
-#include <aobest/io/trajectory_export.hpp>
+#include "trajectory_output.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <thread>
 
 namespace {
@@ -55,30 +53,17 @@ int run(int argc, char** argv) {
                     record.iterations, record.nodes);
         return 1;
     }
-    const auto samples =
-        resample_set_points(SetPoint{file.task.start, Twist::Zero()}, record.controls, file.time_step_s, rate);
-    const TrajectoryMetadata metadata{
-        {"scene", runner->scene},
-        {"scene_file", path},
-        {"backend", backend},
-        {"planner", planner},
-        {"seed", std::to_string(seed)},
-        {"particles", std::to_string(options.planner == PlannerKind::est ? 1 : options.particles)},
-        {"cost", detail::describe(record.cost)},
-        {"duration_s", detail::describe(record.plan_duration_s)},
-        {"rate_hz", detail::describe(rate)},
-        {"rollout_success", detail::describe(record.eval_success)},
-    };
-    for (const auto& [extension, write] :
-         {std::pair{".csv", &write_trajectory_csv}, std::pair{".json", &write_trajectory_json}}) {
-        std::ofstream out(prefix + extension);
-        if (!out) throw UsageError("--out: cannot write '" + prefix + extension + "'");
-        write(out, samples, metadata);
-    }
+    const TrajectoryOutput written =
+        write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, record,
+                              {{"scene", runner->scene},
+                               {"scene_file", path},
+                               {"backend", backend},
+                               {"planner", planner},
+                               {"particles", std::to_string(options.planner == PlannerKind::est ? 1 : options.particles)}});
     std::printf("%s on %s, %s: cost %.4f, %.2f s of motion, first plan after %.2f s, rollout success %.1f %%\n"
                 "wrote %s.csv and %s.json (%zu samples at %.0f Hz)\n",
                 runner->scene.c_str(), backend.c_str(), planner.c_str(), record.cost, record.plan_duration_s,
-                record.time_to_first_s, 100.0 * record.eval_success, prefix.c_str(), prefix.c_str(), samples.size(),
+                record.time_to_first_s, 100.0 * record.eval_success, prefix.c_str(), prefix.c_str(), written.samples,
                 rate);
     return 0;
 }

@@ -1,0 +1,107 @@
+// The README's demo: Peg-3D on Bullet (the toy peg on the analytic backend
+// in a build without Bullet). Plans it with standard EST (one nominal
+// particle) and with AO-B-EST (N = 10 particles), evaluates every plan on
+// fresh rollouts drawn from the grasp uncertainty, prints a table of success
+// rates, cost and planning time, and writes the AO-B-EST plan with the best
+// rollout success as a 200 Hz set-point trajectory (PREFIX.csv, PREFIX.json).
+// Robust plans come from the particles: EST's plans only work for the grasp
+// they assumed.
+//
+//   aobest-demo [--scene peg-3d] [--backend bullet] [--queries 3] [--time 20] [--rollouts 200]
+//               [--seed 1] [--threads 2] [--rate 200] [--out peg-3d-demo]
+
+#include "cli.hpp"
+#include "scenes.hpp"
+#include "terminal_progress.hpp"
+#include "trajectory_output.hpp"
+
+#include <cstdio>
+#include <thread>
+
+namespace {
+
+using namespace aobest;
+using namespace aobest::bench;
+
+#ifdef AOBEST_BENCH_WITH_BULLET
+constexpr const char* default_scene = "peg-3d";
+constexpr const char* default_backend = "bullet";
+#else
+constexpr const char* default_scene = "toy-peg";
+constexpr const char* default_backend = "analytic";
+#endif
+
+struct Row {
+    std::string planner;
+    Summary summary;
+};
+
+int run(int argc, char** argv) {
+    const Arguments args(argc, argv,
+                         {"--scene", "--backend", "--queries", "--time", "--rollouts", "--seed", "--threads", "--rate",
+                          "--out"},
+                         {});
+    const std::string scene = args.text("--scene", default_scene);
+    const std::string backend = args.text("--backend", default_backend);
+    const std::size_t queries = args.count("--queries", 3, 1);
+    const double time_s = args.positive("--time", 20.0);
+    const std::size_t rollouts = args.count("--rollouts", 200, 1);
+    const std::uint64_t seed = args.count("--seed", 1);
+    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1);
+    const double rate = args.positive("--rate", 200.0);
+    const std::string prefix = args.text("--out", scene + "-demo");
+
+    const auto runner = find_scene(scene, backend, threads);
+    if (!runner) throw UsageError("--scene/--backend: '" + scene + "' on '" + backend + "' is not in this build");
+    std::printf("%s on %s: 10 mm peg, 10.5 mm hole, grasp noise 2.5 mm / 0.015 rad; %zu queries of %.3g s, %zu "
+                "rollouts per plan, %zu threads\n",
+                scene.c_str(), backend.c_str(), queries, time_s, rollouts, threads);
+    const TerminalProgress progress;
+    std::vector<Row> rows;
+    const QueryRecord* best_plan = nullptr;
+    std::vector<QueryRecord> robust;
+    for (const auto& [kind, particles] : {std::pair{PlannerKind::est, std::size_t{1}},
+                                          std::pair{PlannerKind::ao_best, std::size_t{10}}}) {
+        const QueryOptions options{kind, particles, time_s, rollouts, true};
+        std::vector<QueryRecord> records;
+        std::size_t solved = 0;
+        for (std::size_t q = 0; q < queries; ++q) {
+            records.push_back(runner->run(options, Rng::derive_seed(seed, q),
+                                          progress.line(to_string(kind), q, queries, solved)));
+            solved += records.back().solved ? 1U : 0U;
+        }
+        progress.clear();
+        rows.push_back({kind == PlannerKind::est ? "EST (N = 1)" : "AO-B-EST (N = 10)", summarize(records)});
+        if (kind == PlannerKind::ao_best) robust = std::move(records);
+    }
+    std::printf("\n%-18s %8s %14s %12s %14s\n", "planner", "solved", "first plan [s]", "median cost",
+                "rollout success");
+    for (const Row& r : rows)
+        std::printf("%-18s %7.0f%% %14.2f %12.4f %13.1f%%\n", r.planner.c_str(), 100.0 * r.summary.solve_rate,
+                    r.summary.median_time_to_first_s, r.summary.median_cost, 100.0 * r.summary.mean_eval_success);
+    std::printf("\nfirst plan: median wall time to the first solution; cost: spring work plus time (J), median of "
+                "the final plans;\nrollout success: share of fresh grasps for which the plan ends in the hole, at rest, "
+                "never over 30 N / 3 N m.\n");
+
+    for (const QueryRecord& r : robust)
+        if (r.solved && (best_plan == nullptr || r.eval_success > best_plan->eval_success)) best_plan = &r;
+    if (best_plan == nullptr) {
+        std::printf("no AO-B-EST plan to write\n");
+        return 1;
+    }
+    const SceneFile file = load_scene_file(shipped_scene(scene));
+    const TrajectoryOutput written = write_plan_trajectory(
+        prefix, file.task.start, file.time_step_s, rate, *best_plan,
+        {{"scene", scene}, {"backend", backend}, {"planner", "ao-best"}, {"particles", "10"}});
+    std::printf("\nwrote %s.csv and %s.json: the AO-B-EST plan of seed %llu (%.1f %% rollout success, %.2f s of "
+                "motion), %zu set points at %.0f Hz\n",
+                prefix.c_str(), prefix.c_str(), static_cast<unsigned long long>(best_plan->seed),
+                100.0 * best_plan->eval_success, best_plan->plan_duration_s, written.samples, rate);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return guarded_main("aobest-demo", [&] { return run(argc, argv); });
+}
