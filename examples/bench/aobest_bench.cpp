@@ -32,7 +32,9 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
   --queries Q           number of queries (default 10)
   --rollouts M          Monte-Carlo rollouts per plan, 0 for none (default 200)
   --seed S              base seed (default 1)
-  --threads T           threads propagating particles (default 1)
+  --threads T           threads propagating particles, or expansions with --batch (default 1)
+  --batch B             expansions drawn together and integrated on the threads (default 1:
+                        Algorithm 1 as written; the tree depends on B, not on T)
   --tree MODE           AO-B-EST between rounds: reuse | restart (default reuse)
   --cost-at LIST        also report, at these times (e.g. 1,10), the share of queries
                         solved and their median best cost
@@ -60,7 +62,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const QueryO
     json.field("particles", options.planner == PlannerKind::est ? std::size_t{1} : options.particles);
     json.field("time_budget_s", options.time_s).field("rollouts", options.rollouts);
     json.field("seed", static_cast<std::size_t>(seed)).field("threads", threads);
-    json.field("tree", options.reuse_tree ? "reuse" : "restart");
+    json.field("tree", options.reuse_tree ? "reuse" : "restart").field("batch", options.batch_size);
     json.key("queries").begin_array();
     for (const auto& r : records) {
         json.begin_object();
@@ -96,7 +98,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const QueryO
 int run(int argc, char** argv) {
     const Arguments args(argc, argv,
                          {"--scene", "--scene-file", "--backend", "--planner", "--particles", "--time", "--queries", "--rollouts",
-                          "--seed", "--threads", "--tree", "--cost-at", "--json"},
+                          "--seed", "--threads", "--batch", "--tree", "--cost-at", "--json"},
                          {"--list", "--help"});
     if (args.has("--help")) {
         std::cout << usage;
@@ -118,12 +120,16 @@ int run(int argc, char** argv) {
     const std::size_t queries = args.count("--queries", 10, 1);
     const std::uint64_t seed = args.count("--seed", 1);
     const std::size_t threads = args.count("--threads", 1, 1);
+    options.batch_size = args.count("--batch", 1, 1);
+    options.expansion_threads = options.batch_size > 1 ? threads : 1;
+    const std::size_t particle_threads = options.batch_size > 1 ? 1 : threads;
     const std::vector<double> checkpoints = args.positive_list("--cost-at");
     const std::string scene = args.text("--scene", "toy-peg");
     const std::string backend = args.text("--backend", "analytic");
 
-    const auto runner = args.has("--scene-file") ? scene_file_runner(args.text("--scene-file", ""), backend, threads)
-                                                 : find_scene(scene, backend, threads);
+    const auto runner = args.has("--scene-file")
+                            ? scene_file_runner(args.text("--scene-file", ""), backend, particle_threads)
+                            : find_scene(scene, backend, particle_threads);
     if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");
 
     const TerminalProgress progress;

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstring>
 #include <cstdio>
+#include <string>
 
 namespace {
 
@@ -101,13 +102,17 @@ Figures measure(const Engine& engine, AssemblyTask task, std::size_t particles, 
 
 // B-EST for a fixed number of iterations with 1 and with 2 threads: the
 // speed-up, and whether both grew the same tree (node count and the bits
-// of every node's cost).
+// of every node's cost). `batch` 1 splits each expansion's particles over
+// the threads; more integrates that many expansions at once, one each.
 template <class Engine>
-void thread_speedup(const char* backend, const Engine& engine, AssemblyTask task, std::size_t iterations) {
+void thread_speedup(const char* backend, const Engine& engine, AssemblyTask task, std::size_t iterations,
+                    std::size_t batch) {
     double seconds[2] = {0, 0};
     std::vector<double> costs[2];
+    task.planner.batch_size = batch;
     for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
-        task.assembly.threads = threads;
+        task.assembly.threads = batch > 1 ? 1 : threads;
+        task.planner.expansion_threads = batch > 1 ? threads : 1;
         const AssemblyDynamics<Engine> dyn(engine, task.assembly);
         auto planner = make_best(dyn, task, task.start_belief(10, 5), 5);
         Termination stop = Termination::after_iterations(iterations);
@@ -119,10 +124,11 @@ void thread_speedup(const char* backend, const Engine& engine, AssemblyTask task
     }
     const bool same = costs[0].size() == costs[1].size() &&
                       std::memcmp(costs[0].data(), costs[1].data(), costs[0].size() * sizeof(double)) == 0;
-    std::printf("%-9s B-EST N = 10, %zu iterations: 1 thread %.2f s, 2 threads %.2f s, speed-up %.2fx, "
+    const std::string mode = batch > 1 ? "batches of " + std::to_string(batch) : std::string("particle chunks");
+    std::printf("%-9s B-EST N = 10, %zu iterations, %s: 1 thread %.2f s, 2 threads %.2f s, speed-up %.2fx, "
                 "same tree: %s (%zu nodes)\n",
-                backend, iterations, seconds[0], seconds[1], seconds[0] / seconds[1], same ? "yes" : "NO",
-                costs[0].size());
+                backend, iterations, mode.c_str(), seconds[0], seconds[1], seconds[0] / seconds[1],
+                same ? "yes" : "NO", costs[0].size());
 }
 
 void print(const char* backend, const char* scene, std::size_t n, const Figures& f) {
@@ -147,10 +153,12 @@ int run(int argc, char** argv) {
 #endif
     std::printf("steps/s: particle-steps of 1 ms per second, one thread; overhead: planning time outside the "
                 "physics step\n\n");
-    thread_speedup("analytic", analytic::PlanarBoxEngine(toy.scene), toy.task, 3000);
+    for (const std::size_t batch : {std::size_t{1}, std::size_t{4}}) {
+        thread_speedup("analytic", analytic::PlanarBoxEngine(toy.scene), toy.task, 3000, batch);
 #ifdef AOBEST_BENCH_WITH_BULLET
-    thread_speedup("bullet", bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 1000);
+        thread_speedup("bullet", bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 1000, batch);
 #endif
+    }
     return 0;
 }
 

@@ -33,6 +33,8 @@ struct QueryOptions {
     double time_s = 10.0;        ///< wall-clock budget per query
     std::size_t rollouts = 0;    ///< Monte-Carlo evaluation per plan; 0 = none
     bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart
+    std::size_t batch_size = 1;         ///< BestParams::batch_size
+    std::size_t expansion_threads = 1;  ///< BestParams::expansion_threads
 };
 
 struct QueryRecord {
@@ -62,7 +64,10 @@ template <class Dynamics>
 QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const QueryOptions& options,
                       std::uint64_t seed, const ProgressLine& progress) {
     const bool nominal = options.planner == PlannerKind::est;
-    auto planner = make_best(dynamics, task, task.start_belief(options.particles, seed, nominal), seed);
+    AssemblyTask planning = task;
+    planning.planner.batch_size = options.batch_size;
+    planning.planner.expansion_threads = options.expansion_threads;
+    auto planner = make_best(dynamics, planning, task.start_belief(options.particles, seed, nominal), seed);
     Termination stop(options.time_s);
     if (progress) stop.on_progress(progress, 0.2);
 

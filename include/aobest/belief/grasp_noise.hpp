@@ -67,7 +67,7 @@ namespace detail {
         if (!free[static_cast<std::size_t>(axis)]) continue;
         const double sigma = axis < 3 ? noise.translation_sigma_m : noise.rotation_sigma_rad;
         std::iota(strata.begin(), strata.end(), std::size_t{0});
-        for (std::size_t i = count - 1; i > 0; --i) std::swap(strata[i], strata[rng.below(i + 1)]);  // Fisher-Yates
+        for (std::size_t i = count; i > 1; --i) std::swap(strata[i - 1], strata[rng.below(i)]);  // Fisher-Yates
         for (std::size_t i = 0; i < count; ++i) {
             // uniform() is in [0, 1): a zero would put the quantile at -inf.
             const double u = 1.0 - rng.uniform();

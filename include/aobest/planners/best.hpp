@@ -26,6 +26,10 @@
 // keep the tree spreading; the guide pushes the cloud on once part of it
 // has found its way in.
 //
+// Parallel expansions (`batch_size`, `expansion_threads`): the parents and
+// controls of a batch are drawn in order, then integrated concurrently, then
+// checked and appended in order; see BestParams.
+//
 // Standard EST is this planner with a one-particle belief (the nominal grasp).
 // All randomness comes from the planner's own Rng, drawn on the calling
 // thread, so a seed and an iteration budget fix the tree.
@@ -34,6 +38,7 @@
 #include "aobest/concepts/control_sampler.hpp"
 #include "aobest/concepts/dynamics_backend.hpp"
 #include "aobest/concepts/goal_region.hpp"
+#include "aobest/detail/thread_pool.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/planners/closest_nodes.hpp"
 #include "aobest/planners/plan.hpp"
@@ -44,9 +49,12 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace aobest {
 
@@ -63,6 +71,15 @@ struct BestParams {
     double goal_bias = 0.1;
     /// How many of the closest nodes the goal bias draws from, >= 1.
     std::size_t guide_nodes = 8;
+    /// Expansions drawn together and integrated concurrently, >= 1. All
+    /// parents of a batch are drawn before any of its children joins the
+    /// tree, so the tree depends on the batch size (1: Algorithm 1 as
+    /// written) but not on the threads.
+    std::size_t batch_size = 1;
+    /// Threads that integrate a batch, counting the caller, >= 1. Each
+    /// expansion has its own workspace, whose dynamics may use threads too
+    /// (AssemblyParams::threads): set that to 1 when batching.
+    std::size_t expansion_threads = 1;
 
     void validate() const {
         require_in_left_open("planner.min_surviving_fraction", min_surviving_fraction, 0.0, 1.0);
@@ -70,6 +87,8 @@ struct BestParams {
         if (!(goal_bias < 1.0))
             detail::refuse("planner.goal_bias", detail::describe(goal_bias), "must be < 1: the cells keep the tree complete");
         require_nonzero_count("planner.guide_nodes", guide_nodes);
+        require_nonzero_count("planner.batch_size", batch_size);
+        require_nonzero_count("planner.expansion_threads", expansion_threads);
         require_positive("planner.max_plan_duration_s", max_plan_duration_s);
         require_positive("planner.cost_cells", cost_cells);
     }
@@ -88,9 +107,12 @@ public:
     Best(Dynamics dynamics, Goal goal, Sampler sampler, Cells cells, belief_type start, const BestParams& params,
          std::uint64_t seed)
         : dynamics_(std::move(dynamics)), goal_(std::move(goal)), sampler_(std::move(sampler)),
-          cells_(std::move(cells)), params_(params), rng_(seed), workspace_(dynamics_.make_workspace()),
-          start_(std::move(start)), closest_(params.guide_nodes) {
+          cells_(std::move(cells)), params_(params), rng_(seed), start_(std::move(start)),
+          closest_(params.guide_nodes) {
         params.validate();
+        batch_.resize(params.batch_size);
+        for (std::size_t k = 0; k < params.batch_size; ++k) workspaces_.push_back(dynamics_.make_workspace());
+        pool_ = std::make_unique<detail::ThreadPool>(std::min(params.expansion_threads, params.batch_size));
         if (start_.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
         restart();
     }
@@ -104,20 +126,23 @@ public:
         if (tree_.size() == 1 && cost_bound > 0.0 && goal_.contains(tree_[0].belief)) return extract(0, stop);
         while (!stop.reached(iterations_)) {
             stop.report(iterations_ + 1, tree_.size());
-            const std::size_t parent = sample_parent();
-            const control_type u = sampler_.sample(tree_[parent].belief, rng_);
-            const auto node = expand(parent, u, cost_bound, min_alive);
-            if (!node) continue;
-            if (goal_.contains(tree_[*node].belief)) return extract(*node, stop);
-            if constexpr (ApproachableGoal<Goal, belief_type> &&
-                          StoppingSampler<Sampler, belief_type, control_type>) {
-                if (!goal_.near(tree_[*node].belief)) continue;
-                std::optional<std::size_t> last = node;
-                for (const control_type& halt : sampler_.stop_controls(tree_[*node].belief)) {
-                    if (stop.reached(iterations_)) return failure(stop);
-                    last = expand(*last, halt, cost_bound, min_alive);
-                    if (!last) break;
-                    if (goal_.contains(tree_[*last].belief)) return extract(*last, stop);
+            propagate_batch();
+            for (std::size_t k = 0; k < batch_.size(); ++k) {
+                if (k > 0 && stop.reached(iterations_)) return failure(stop);
+                Expansion& e = batch_[k];
+                const auto node = accept(e.parent, e.control, e.outcome, e.child, cost_bound, min_alive);
+                if (!node) continue;
+                if (goal_.contains(tree_[*node].belief)) return extract(*node, stop);
+                if constexpr (ApproachableGoal<Goal, belief_type> &&
+                              StoppingSampler<Sampler, belief_type, control_type>) {
+                    if (!goal_.near(tree_[*node].belief)) continue;
+                    std::optional<std::size_t> last = node;
+                    for (const control_type& halt : sampler_.stop_controls(tree_[*node].belief)) {
+                        if (stop.reached(iterations_)) return failure(stop);
+                        last = expand(*last, halt, cost_bound, min_alive);
+                        if (!last) break;
+                        if (goal_.contains(tree_[*last].belief)) return extract(*last, stop);
+                    }
                 }
             }
         }
@@ -162,20 +187,41 @@ private:
         if constexpr (GuidedGoal<Goal, belief_type>) closest_.offer(node, goal_.distance(tree_[node].belief));
     }
 
-    // integrate + isValid + append of Algorithm 1 for one control; counts an
-    // iteration. Returns the new node, or nothing when isValid rejects it.
+    // sampleWeighted and sampleControl for the whole batch, in order on the
+    // calling thread, then integrate for each, concurrently: the batch
+    // depends on the seed and the batch size only.
+    void propagate_batch() {
+        for (Expansion& e : batch_) {
+            e.parent = sample_parent();
+            e.control = sampler_.sample(tree_[e.parent].belief, rng_);
+        }
+        pool_->run(batch_.size(), [&](std::size_t k) {
+            Expansion& e = batch_[k];
+            e.outcome = dynamics_.propagate(tree_[e.parent].belief, e.control, e.child, workspaces_[k]);
+        });
+    }
+
+    // integrate + isValid + append of Algorithm 1 for one control, on the
+    // calling thread (the stop controls).
     std::optional<std::size_t> expand(std::size_t parent, const control_type& u, double cost_bound,
                                       std::size_t min_alive) {
+        const SegmentOutcome outcome = dynamics_.propagate(tree_[parent].belief, u, child_, workspaces_[0]);
+        return accept(parent, u, outcome, child_, cost_bound, min_alive);
+    }
+
+    // isValid + append for a propagated control; counts an iteration.
+    // Returns the new node, or nothing when isValid rejects it.
+    std::optional<std::size_t> accept(std::size_t parent, const control_type& u, const SegmentOutcome& outcome,
+                                      const belief_type& child, double cost_bound, std::size_t min_alive) {
         ++iterations_;
-        const SegmentOutcome outcome = dynamics_.propagate(tree_[parent].belief, u, child_, workspace_);
         const double cost = tree_[parent].cost + outcome.cost;
         const double time = tree_[parent].time_s + dynamics_.duration(u);
         // isValid: inside the state space, the cost bound of AO-x, enough
         // survivors, T_max.
-        if (!outcome.in_bounds || !(cost < cost_bound) || child_.alive_count() < min_alive ||
+        if (!outcome.in_bounds || !(cost < cost_bound) || child.alive_count() < min_alive ||
             time > params_.max_plan_duration_s)
             return std::nullopt;
-        const std::size_t node = tree_.add(child_, u, parent, cost, time);
+        const std::size_t node = tree_.add(child, u, parent, cost, time);
         file(node);
         return node;
     }
@@ -218,7 +264,15 @@ private:
     Cells cells_;
     BestParams params_;
     Rng rng_;
-    typename Dynamics::workspace_type workspace_;
+    struct Expansion {
+        std::size_t parent = 0;
+        control_type control{};
+        SegmentOutcome outcome;
+        belief_type child;
+    };
+    std::vector<Expansion> batch_;
+    std::vector<typename Dynamics::workspace_type> workspaces_;  // one per expansion of a batch
+    std::unique_ptr<detail::ThreadPool> pool_;
     belief_type start_;
     tree_type tree_;
     belief_type child_;

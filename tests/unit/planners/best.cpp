@@ -84,6 +84,39 @@ TEST_CASE("the plan does not depend on the number of threads") {
     CHECK(same_plan(pa, pb));
 }
 
+TEST_CASE("batched expansions give the same tree and plan with 1 and with 3 expansion threads") {
+    FreeSpaceTask batched;
+    batched.task.planner.batch_size = 4;
+    auto serial = batched.planner(7);
+    batched.task.planner.expansion_threads = 3;
+    auto parallel = batched.planner(7);
+    Termination sa = Termination::after_iterations(20000), sb = sa;
+    const auto pa = serial.plan(sa);
+    const auto pb = parallel.plan(sb);
+    REQUIRE(pa.solved());
+    REQUIRE(serial.node_count() == parallel.node_count());
+    for (std::size_t i = 0; i < serial.node_count(); ++i) REQUIRE(bitwise_equal(serial.tree()[i].belief, parallel.tree()[i].belief));
+    CHECK(same_plan(pa, pb));
+    // The batch changes the order of growth, so the tree differs from batch 1.
+    batched.task.planner.batch_size = 1;
+    auto unbatched = batched.planner(7);
+    Termination sc = Termination::after_iterations(20000);
+    (void)unbatched.plan(sc);
+    CHECK_FALSE((unbatched.node_count() == serial.node_count() && bitwise_equal(unbatched.tree().nodes().back().belief,
+                                                                                  serial.tree().nodes().back().belief)));
+}
+
+TEST_CASE("an iteration budget is met exactly with batched expansions") {
+    FreeSpaceTask batched;
+    batched.task.planner.batch_size = 4;
+    batched.task.planner.expansion_threads = 2;
+    auto planner = batched.planner(2);
+    Termination stop = Termination::after_iterations(10);
+    const auto plan = planner.plan(stop, 1e-9);  // a bound nothing meets: no early goal
+    CHECK_FALSE(plan.solved());
+    CHECK(planner.iterations() == 10);
+}
+
 TEST_CASE("the cost bound makes isValid reject every expansion at or over it") {
     const FreeSpaceTask fs;
     auto planner = fs.planner(2);
