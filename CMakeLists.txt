@@ -10,6 +10,7 @@ option(AOBEST_BUILD_TESTS "Build aobest's tests" ${PROJECT_IS_TOP_LEVEL})
 option(AOBEST_BUILD_EXAMPLES "Build aobest's examples, demo and benchmark harness" ${PROJECT_IS_TOP_LEVEL})
 option(AOBEST_INSTALL "Generate aobest's install rules" ${PROJECT_IS_TOP_LEVEL})
 option(AOBEST_WITH_BULLET "Provide aobest::bullet when Bullet (double precision) is found" ON)
+option(AOBEST_WITH_SIMBODY "Provide aobest::simbody when Simbody is found" ON)
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -38,6 +39,24 @@ if(AOBEST_WITH_BULLET)
         target_link_libraries(aobest_bullet INTERFACE aobest_core PkgConfig::AOBEST_BULLET tinyobjloader::tinyobjloader)
     else()
         message(STATUS "aobest: no aobest::bullet (needs libbullet-dev and libtinyobjloader-dev)")
+    endif()
+endif()
+
+# aobest::simbody: the Simbody backend, over Debian's Simbody 3.7, with the
+# generated C++20 compatibility header first on its include path
+# (cmake/aobest-simbody.cmake). Only when Simbody is found.
+if(AOBEST_WITH_SIMBODY)
+    include(cmake/aobest-simbody.cmake)
+    aobest_find_simbody()
+    if(AOBEST_SIMBODY_FOUND)
+        add_library(aobest_simbody INTERFACE)
+        add_library(aobest::simbody ALIAS aobest_simbody)
+        set_target_properties(aobest_simbody PROPERTIES EXPORT_NAME simbody)
+        target_include_directories(aobest_simbody BEFORE INTERFACE
+            $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/aobest-simbody-compat>)
+        target_link_libraries(aobest_simbody INTERFACE aobest_core SimTKsimbody SimTKmath SimTKcommon)
+    else()
+        message(STATUS "aobest: no aobest::simbody (needs libsimbody-dev)")
     endif()
 endif()
 

@@ -26,6 +26,18 @@ if(TARGET aobest_bullet)
         DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
 endif()
 
+if(TARGET aobest_simbody)
+    install(TARGETS aobest_simbody EXPORT aobest-simbody-targets)
+    install(EXPORT aobest-simbody-targets
+        NAMESPACE aobest::
+        FILE aobest-simbody-targets.cmake
+        DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
+    install(FILES
+        "${PROJECT_SOURCE_DIR}/cmake/aobest-simbody.cmake"
+        "${PROJECT_SOURCE_DIR}/cmake/aobest-simbody-config.cmake"
+        DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
+endif()
+
 configure_package_config_file(
     "${PROJECT_SOURCE_DIR}/cmake/aobest-config.cmake.in"
     "${PROJECT_BINARY_DIR}/aobest-config.cmake"

@@ -3,7 +3,7 @@
 # apt-get (as root, or through sudo). Does nothing when all are there.
 set -euo pipefail
 
-packages=(cmake g++ make pkg-config libeigen3-dev doctest-dev libbullet-dev libtinyobjloader-dev)
+packages=(cmake g++ make pkg-config libeigen3-dev doctest-dev libbullet-dev libtinyobjloader-dev libsimbody-dev)
 
 missing=()
 for package in "${packages[@]}"; do

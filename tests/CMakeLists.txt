@@ -53,5 +53,15 @@ if(TARGET aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
 
+if(TARGET aobest::simbody)
+    aobest_add_test_executable(aobest-simbody-tests backends/simbody/cxx20_headers.cpp)
+    target_link_libraries(aobest-simbody-tests PRIVATE aobest::simbody)
+endif()
+add_test(NAME simbody.compat_header_refuses_unknown_simbody
+    COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compat-refuses"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/simbody_compat_refuses.cmake")
+set_tests_properties(simbody.compat_header_refuses_unknown_simbody PROPERTIES
+    PASS_REGULAR_EXPRESSION "does not hold Simbody 3.7's index-type macro")
+
 add_subdirectory(static/compile_fail)
 add_subdirectory(cmake)

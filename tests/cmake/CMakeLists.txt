@@ -45,3 +45,16 @@ if(TARGET aobest::bullet)
         FIXTURES_REQUIRED aobest_installed
         PASS_REGULAR_EXPRESSION "consumer: peg rests at")
 endif()
+
+if(TARGET aobest::simbody)
+    add_test(NAME consumer.find_package_simbody
+        COMMAND "${CMAKE_CTEST_COMMAND}"
+            --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/find_package_simbody"
+                "${CMAKE_CURRENT_BINARY_DIR}/find_package_simbody"
+            --build-generator "${CMAKE_GENERATOR}"
+            --build-options "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=Release"
+            --test-command consumer)
+    set_tests_properties(consumer.find_package_simbody PROPERTIES
+        FIXTURES_REQUIRED aobest_installed
+        PASS_REGULAR_EXPRESSION "consumer: fell 1.226250 m in 0.5 s, index compare ok")
+endif()

@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.21)
+project(aobest_find_package_simbody_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(aobest 0.1 CONFIG REQUIRED COMPONENTS simbody)
+add_executable(consumer ../consumer_simbody.cpp)
+target_link_libraries(consumer PRIVATE aobest::simbody)
