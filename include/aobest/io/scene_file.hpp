@@ -13,6 +13,7 @@
 #include "aobest/models/impedance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -102,6 +103,19 @@ public:
             const double d = v->is_number() ? std::get<double>(v->data) : -1.0;
             if (!(d >= 0.0) || d != std::floor(d) || d > 1e12) fail(field(key), *v, "must be a whole number >= 0");
             out = static_cast<std::size_t>(d);
+        }
+    }
+
+    /// One of `options`, given by its `to_string` name; `requirement` says which.
+    template <class Enum, std::size_t K>
+    void choice(const std::string& key, Enum& out, const std::array<Enum, K>& options, const std::string& requirement) {
+        if (const json::Value* v = get(key)) {
+            for (const Enum option : options)
+                if (v->is_string() && std::get<std::string>(v->data) == to_string(option)) {
+                    out = option;
+                    return;
+                }
+            fail(field(key), *v, requirement);
         }
     }
 
@@ -197,25 +211,6 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
     return meshes;
 }
 
-inline DofProjection read_dof(ObjectReader& root) {
-    const json::Value* v = root.get("dof");
-    if (v == nullptr) return DofProjection::spatial6;
-    for (const DofProjection d : {DofProjection::planar3, DofProjection::spatial5, DofProjection::spatial6})
-        if (v->is_string() && std::get<std::string>(v->data) == to_string(d)) return d;
-    root.fail("dof", *v, "must be one of \"3d\", \"5d\", \"6d\"");
-}
-
-inline void read_belief_sampling(ObjectReader& planner, BeliefSampling& out) {
-    const json::Value* v = planner.get("belief_sampling");
-    if (v == nullptr) return;
-    for (const BeliefSampling s : {BeliefSampling::independent, BeliefSampling::stratified})
-        if (v->is_string() && std::get<std::string>(v->data) == to_string(s)) {
-            out = s;
-            return;
-        }
-    planner.fail(planner.field("belief_sampling"), *v, "must be \"independent\" or \"stratified\"");
-}
-
 }  // namespace detail
 
 /// Reads a scene from parsed JSON; `source` names the file in errors.
@@ -230,7 +225,10 @@ inline void read_belief_sampling(ObjectReader& planner, BeliefSampling& out) {
         if (!name->is_string()) root.fail("name", *name, "must be a string");
         task.name = std::get<std::string>(name->data);
     }
-    task.dof = detail::read_dof(root);
+    task.dof = DofProjection::spatial6;
+    root.choice("dof", task.dof,
+                std::array{DofProjection::planar3, DofProjection::spatial5, DofProjection::spatial6},
+                "must be one of \"3d\", \"5d\", \"6d\"");
     task.sampler.dof = task.dof;
     root.number("time_step_s", scene.time_step_s);
 
@@ -311,7 +309,9 @@ inline void read_belief_sampling(ObjectReader& planner, BeliefSampling& out) {
     planner.number("cost_cells", task.planner.cost_cells);
     planner.number("goal_bias", task.planner.goal_bias);
     planner.count("guide_nodes", task.planner.guide_nodes);
-    detail::read_belief_sampling(planner, task.belief_sampling);
+    planner.choice("belief_sampling", task.belief_sampling,
+                   std::array{BeliefSampling::independent, BeliefSampling::stratified},
+                   "must be \"independent\" or \"stratified\"");
     planner.number("time_rate_W", task.time_rate_W);
     planner.finish();
     root.finish();
