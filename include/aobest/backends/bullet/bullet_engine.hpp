@@ -119,18 +119,18 @@ inline btTransform to_bt(const Pose& p) {
     return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), to_bt(p.position));
 }
 
-/// A convex hull shape for `piece`. Bullet puts a hull's margin outside its
+/// A convex hull shape for a piece's `vertices`. Bullet puts a hull's margin outside its
 /// points (a box's inside its extents), so the hull is first shrunk by the
 /// margin: a piece's surface is where its points say, as a box's is.
-inline std::unique_ptr<btCollisionShape> hull_shape(const ConvexPiece& piece, double margin) {
+inline std::unique_ptr<btCollisionShape> hull_shape(const std::vector<Vector3>& vertices, double margin) {
     std::vector<double> coords;
-    coords.reserve(3 * piece.vertices.size());
-    for (const Vector3& v : piece.vertices) coords.insert(coords.end(), {v.x(), v.y(), v.z()});
+    coords.reserve(3 * vertices.size());
+    for (const Vector3& v : vertices) coords.insert(coords.end(), {v.x(), v.y(), v.z()});
     btConvexHullComputer hull;
     const double shrunk = hull.compute(coords.data(), 3 * static_cast<int>(sizeof(double)),
-                                       static_cast<int>(piece.vertices.size()), margin, 0.0);
+                                       static_cast<int>(vertices.size()), margin, 0.0);
     if (!(shrunk >= margin) || hull.vertices.size() < 4)
-        detail::refuse("piece", std::to_string(piece.vertices.size()) + " points",
+        detail::refuse("piece", std::to_string(vertices.size()) + " points",
                        "span less than the collision margin " + detail::describe(margin) + " m");
     auto shape = std::make_unique<btConvexHullShape>();
     for (int i = 0; i < hull.vertices.size(); ++i) shape->addPoint(hull.vertices[i], false);
@@ -159,7 +159,7 @@ inline std::unique_ptr<btCollisionShape> make_shape(const std::vector<Box>& boxe
         compound->addChildShape(to_bt(b.pose), children.back().get());
     }
     for (const ConvexPiece& p : pieces) {
-        children.push_back(hull_shape(p, margin));
+        children.push_back(hull_shape(p.vertices, margin));
         compound->addChildShape(to_bt(p.pose), children.back().get());
     }
     compound->setMargin(margin);
@@ -201,7 +201,7 @@ public:
             add_static(internal::make_shape({Box{Pose{}, box.half_extents}}, {}, s.contact.margin_m, children_),
                        box.pose);
         for (const ConvexPiece& piece : s.environment_pieces)
-            add_static(internal::hull_shape(ConvexPiece{Pose{}, piece.vertices}, s.contact.margin_m), piece.pose);
+            add_static(internal::hull_shape(piece.vertices, s.contact.margin_m), piece.pose);
 
         object_shape_ = internal::make_shape(s.object, s.object_pieces, s.contact.margin_m, children_);
         const AxisMask free = free_axes(s.dof);
