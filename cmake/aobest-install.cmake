@@ -14,29 +14,24 @@ install(EXPORT aobest-core-targets
     FILE aobest-core-targets.cmake
     DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
 
-if(TARGET aobest_bullet)
-    install(TARGETS aobest_bullet EXPORT aobest-bullet-targets)
-    install(EXPORT aobest-bullet-targets
+# A backend component: its target's export, and the files that find its
+# engine again on the consumer's side.
+function(aobest_install_component name)
+    if(NOT TARGET aobest_${name})
+        return()
+    endif()
+    install(TARGETS aobest_${name} EXPORT aobest-${name}-targets)
+    install(EXPORT aobest-${name}-targets
         NAMESPACE aobest::
-        FILE aobest-bullet-targets.cmake
+        FILE aobest-${name}-targets.cmake
         DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
     install(FILES
-        "${PROJECT_SOURCE_DIR}/cmake/aobest-bullet.cmake"
-        "${PROJECT_SOURCE_DIR}/cmake/aobest-bullet-config.cmake"
+        "${PROJECT_SOURCE_DIR}/cmake/aobest-${name}.cmake"
+        "${PROJECT_SOURCE_DIR}/cmake/aobest-${name}-config.cmake"
         DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
-endif()
-
-if(TARGET aobest_simbody)
-    install(TARGETS aobest_simbody EXPORT aobest-simbody-targets)
-    install(EXPORT aobest-simbody-targets
-        NAMESPACE aobest::
-        FILE aobest-simbody-targets.cmake
-        DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
-    install(FILES
-        "${PROJECT_SOURCE_DIR}/cmake/aobest-simbody.cmake"
-        "${PROJECT_SOURCE_DIR}/cmake/aobest-simbody-config.cmake"
-        DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
-endif()
+endfunction()
+aobest_install_component(bullet)
+aobest_install_component(simbody)
 
 configure_package_config_file(
     "${PROJECT_SOURCE_DIR}/cmake/aobest-config.cmake.in"

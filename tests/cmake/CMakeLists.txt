@@ -8,15 +8,21 @@ add_test(NAME consumer.install
         -P "${CMAKE_CURRENT_SOURCE_DIR}/install_fresh.cmake")
 set_tests_properties(consumer.install PROPERTIES FIXTURES_SETUP aobest_installed)
 
-add_test(NAME consumer.find_package
-    COMMAND "${CMAKE_CTEST_COMMAND}"
-        --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/find_package" "${CMAKE_CURRENT_BINARY_DIR}/find_package"
-        --build-generator "${CMAKE_GENERATOR}"
-        --build-options "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=Release"
-        --test-command consumer)
-set_tests_properties(consumer.find_package PROPERTIES
-    FIXTURES_REQUIRED aobest_installed
-    PASS_REGULAR_EXPRESSION "consumer: [0-9]+ iterations")
+# A consumer project that finds the installed package; it passes when its
+# program prints `expected` (a regular expression).
+function(aobest_find_package_consumer name expected)
+    add_test(NAME consumer.${name}
+        COMMAND "${CMAKE_CTEST_COMMAND}"
+            --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/${name}" "${CMAKE_CURRENT_BINARY_DIR}/${name}"
+            --build-generator "${CMAKE_GENERATOR}"
+            --build-options "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=Release"
+            --test-command consumer)
+    set_tests_properties(consumer.${name} PROPERTIES
+        FIXTURES_REQUIRED aobest_installed
+        PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+
+aobest_find_package_consumer(find_package "consumer: [0-9]+ iterations")
 
 add_test(NAME consumer.find_package_missing_component
     COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_SOURCE_DIR}/missing_component"
@@ -34,27 +40,8 @@ add_test(NAME consumer.add_subdirectory
 set_tests_properties(consumer.add_subdirectory PROPERTIES PASS_REGULAR_EXPRESSION "consumer: [0-9]+ iterations")
 
 if(TARGET aobest::bullet)
-    add_test(NAME consumer.find_package_bullet
-        COMMAND "${CMAKE_CTEST_COMMAND}"
-            --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/find_package_bullet"
-                "${CMAKE_CURRENT_BINARY_DIR}/find_package_bullet"
-            --build-generator "${CMAKE_GENERATOR}"
-            --build-options "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=Release"
-            --test-command consumer)
-    set_tests_properties(consumer.find_package_bullet PROPERTIES
-        FIXTURES_REQUIRED aobest_installed
-        PASS_REGULAR_EXPRESSION "consumer: peg rests at")
+    aobest_find_package_consumer(find_package_bullet "consumer: peg rests at")
 endif()
-
 if(TARGET aobest::simbody)
-    add_test(NAME consumer.find_package_simbody
-        COMMAND "${CMAKE_CTEST_COMMAND}"
-            --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/find_package_simbody"
-                "${CMAKE_CURRENT_BINARY_DIR}/find_package_simbody"
-            --build-generator "${CMAKE_GENERATOR}"
-            --build-options "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=Release"
-            --test-command consumer)
-    set_tests_properties(consumer.find_package_simbody PROPERTIES
-        FIXTURES_REQUIRED aobest_installed
-        PASS_REGULAR_EXPRESSION "consumer: fell 1.226250 m in 0.5 s, index compare ok")
+    aobest_find_package_consumer(find_package_simbody "consumer: fell 1.226250 m in 0.5 s, index compare ok")
 endif()
