@@ -35,6 +35,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/planners/search_tree.cpp
     unit/planners/best.cpp
     unit/planners/ao_x.cpp
+    unit/planners/held_out_check.cpp
     unit/io/json.cpp
     unit/io/trajectory_export.cpp
     unit/io/scene_file.cpp)

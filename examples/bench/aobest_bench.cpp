@@ -35,6 +35,10 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
   --threads T           threads propagating particles, or expansions with --batch (default 1)
   --batch B             expansions drawn together and integrated on the threads (default 1:
                         Algorithm 1 as written; the tree depends on B, not on T)
+  --held-out M          est and best: check each solution on M held-out grasps and restart
+                        the tree until one reaches --held-out-min; when time runs out, return
+                        the best checked (a departure from the paper; default 0 = off)
+  --held-out-min S      held-out success to accept, in (0, 1] (default 0.96)
   --tree MODE           AO-B-EST between rounds: reuse | restart (default reuse)
   --cost-at LIST        also report, at these times (e.g. 1,10), the share of queries
                         solved and their median best cost
@@ -63,6 +67,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const QueryO
     json.field("time_budget_s", options.time_s).field("rollouts", options.rollouts);
     json.field("seed", static_cast<std::size_t>(seed)).field("threads", threads);
     json.field("tree", options.reuse_tree ? "reuse" : "restart").field("batch", options.batch_size);
+    json.field("held_out", options.held_out).field("held_out_min_success", options.held_out_min_success);
     json.key("queries").begin_array();
     for (const auto& r : records) {
         json.begin_object();
@@ -72,6 +77,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const QueryO
         for (const auto& [t, c] : r.cost_history) json.begin_array().value(t).value(c).end_array();
         json.end_array();
         json.field("eval_success", r.eval_success);
+        json.field("held_out_success", r.held_out_success).field("candidates", r.candidates);
         json.field("iterations", r.iterations).field("nodes", r.nodes);
         json.field("plan_duration_s", r.plan_duration_s).field("segments", r.controls.size());
         json.end_object();
@@ -98,7 +104,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const QueryO
 int run(int argc, char** argv) {
     const Arguments args(argc, argv,
                          {"--scene", "--scene-file", "--backend", "--planner", "--particles", "--time", "--queries", "--rollouts",
-                          "--seed", "--threads", "--batch", "--tree", "--cost-at", "--json"},
+                          "--seed", "--threads", "--batch", "--held-out", "--held-out-min", "--tree", "--cost-at", "--json"},
                          {"--list", "--help"});
     if (args.has("--help")) {
         std::cout << usage;
@@ -113,6 +119,12 @@ int run(int argc, char** argv) {
     options.particles = args.count("--particles", 10, 1);
     options.time_s = args.positive("--time", 10.0);
     options.rollouts = args.count("--rollouts", 200);
+    options.held_out = args.count("--held-out", 0);
+    options.held_out_min_success = args.positive("--held-out-min", 0.96);
+    if (!(options.held_out_min_success <= 1.0))
+        throw UsageError("--held-out-min: value " + args.text("--held-out-min", "") + " must lie in (0, 1]");
+    if (options.held_out > 0 && options.planner == PlannerKind::ao_best)
+        throw UsageError("--held-out: checks est and best plans; ao-best keeps improving its plan instead");
     const std::string tree = args.text("--tree", "reuse");
     if (tree != "reuse" && tree != "restart")
         throw UsageError("--tree: value '" + tree + "' is not one of reuse, restart");
@@ -153,6 +165,11 @@ int run(int argc, char** argv) {
     std::printf("  median cost             %8.4f\n", summary.median_cost);
     std::printf("  mean Monte-Carlo success %.3f (unsolved queries as 0: %.3f)\n", summary.mean_eval_success,
                 summary.mean_eval_success_all);
+    if (options.held_out > 0) {
+        std::size_t passed = 0;
+        for (const auto& r : records) passed += r.held_out_success >= options.held_out_min_success ? 1U : 0U;
+        std::printf("  held-out check passed    %zu of %zu queries\n", passed, queries);
+    }
     for (const double t : checkpoints) {
         const CostAt c = cost_at(records, t);
         std::printf("  at %6.3g s: %5.1f %% solved, median best cost %.4f\n", t, 100.0 * c.solved_fraction,

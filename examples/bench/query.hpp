@@ -35,6 +35,10 @@ struct QueryOptions {
     bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart
     std::size_t batch_size = 1;         ///< BestParams::batch_size
     std::size_t expansion_threads = 1;  ///< BestParams::expansion_threads
+    /// est and best: check each solution on this many held-out grasps and
+    /// restart below `held_out_min_success` (planners/held_out_check.hpp); 0 = off
+    std::size_t held_out = 0;
+    double held_out_min_success = 0.96;
 };
 
 struct QueryRecord {
@@ -44,6 +48,8 @@ struct QueryRecord {
     double cost = std::numeric_limits<double>::infinity();
     std::vector<std::pair<double, double>> cost_history;  ///< [t, c] at each improvement
     double eval_success = std::numeric_limits<double>::quiet_NaN();  ///< NaN when not evaluated
+    double held_out_success = std::numeric_limits<double>::quiet_NaN();  ///< NaN without the check
+    std::size_t candidates = 0;  ///< solutions checked on held-out grasps
     std::size_t iterations = 0;
     std::size_t nodes = 0;
     double plan_duration_s = 0.0;
@@ -78,6 +84,18 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
         auto result = ao_x(planner, stop, AoxParams{.reuse_tree = options.reuse_tree});
         for (const auto& p : result.cost_history) record.cost_history.emplace_back(p.elapsed_s, p.best_cost);
         plan = std::move(result.best);
+    } else if (options.held_out > 0) {
+        auto workspace = dynamics.make_workspace();
+        auto success_of = [&](const auto& candidate) {
+            return evaluate_plan(dynamics, candidate.controls, task.start_distribution(), ParticleGoalBall(task.goal),
+                                 options.held_out, Rng::derive_seed(seed, 0x4E1D), workspace)
+                .success_rate();
+        };
+        auto result = plan_until_held_out_success(planner, stop, success_of, options.held_out_min_success);
+        record.held_out_success = result.best_success;
+        record.candidates = result.candidates;
+        plan = std::move(result.best);
+        if (plan.solved()) record.cost_history.emplace_back(plan.elapsed_s, plan.cost);
     } else {
         plan = planner.plan(stop);
         if (plan.solved()) record.cost_history.emplace_back(plan.elapsed_s, plan.cost);

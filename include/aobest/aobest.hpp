@@ -16,6 +16,7 @@
 #include "aobest/cost/spring_work.hpp"
 #include "aobest/planners/ao_x.hpp"
 #include "aobest/planners/best.hpp"
+#include "aobest/planners/held_out_check.hpp"
 #include "aobest/planners/replay.hpp"
 #include "aobest/sampling/grid_cell_map.hpp"
 #include "aobest/sampling/piecewise_linear_velocity.hpp"

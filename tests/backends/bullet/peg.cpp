@@ -3,19 +3,18 @@
 #include "aobest/aobest.hpp"
 #include "aobest/backends/bullet/from_scene_file.hpp"
 #include "aobest/io/scene_file.hpp"
+#include "support/same_plan.hpp"
 
 #include <doctest/doctest.h>
 
-#include <cstring>
 #include <string>
 
 using namespace aobest;
+using aobest::test::same_bits;
 
 namespace {
 
 using BulletDynamics = AssemblyDynamics<bullet::BulletEngine>;
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 struct PegScene {
     SceneFile file = load_scene_file(std::string(AOBEST_SCENE_DIR) + "/peg-3d.json");

@@ -1,29 +1,11 @@
 #include "support/analytic_fixtures.hpp"
+#include "support/same_plan.hpp"
 
 #include <doctest/doctest.h>
 
-#include <cstring>
 
 using namespace aobest;
 using namespace aobest::test;
-
-namespace {
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-template <class Plan>
-bool same_plan(const Plan& a, const Plan& b) {
-    if (a.controls.size() != b.controls.size() || !same_bits(a.cost, b.cost)) return false;
-    for (std::size_t i = 0; i < a.controls.size(); ++i) {
-        if (a.controls[i].end_twist != b.controls[i].end_twist ||
-            !same_bits(a.controls[i].duration_s, b.controls[i].duration_s))
-            return false;
-        if (!bitwise_equal(a.beliefs[i + 1], b.beliefs[i + 1])) return false;
-    }
-    return true;
-}
-
-}  // namespace
 
 TEST_CASE("B-EST reaches the goal and returns a valid trajectory") {
     const FreeSpaceTask fs;

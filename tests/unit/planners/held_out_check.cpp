@@ -1,0 +1,82 @@
+#include "support/analytic_fixtures.hpp"
+#include "support/same_plan.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace aobest;
+using namespace aobest::test;
+
+TEST_CASE("Held-out check: a first candidate that passes is the plain B-EST plan") {
+    const FreeSpaceTask fs;
+    auto plain = fs.planner(5);
+    Termination plain_stop = Termination::after_iterations(20000);
+    const auto expected = plain.plan(plain_stop);
+    REQUIRE(expected.solved());
+
+    auto checked = fs.planner(5);
+    Termination stop = Termination::after_iterations(20000);
+    const auto result = plan_until_held_out_success(checked, stop, [](const auto&) { return 1.0; }, 0.95);
+    REQUIRE(result.solved());
+    CHECK(result.passed);
+    CHECK(result.candidates == 1);
+    CHECK(result.best_success == 1.0);
+    CHECK(same_plan(result.best, expected));
+}
+
+TEST_CASE("Held-out check: a failed candidate restarts the tree, and the best candidate is kept") {
+    const FreeSpaceTask fs;
+    auto planner = fs.planner(7);
+    Termination stop = Termination::after_iterations(40000);
+    // Scores the candidates 0.5, 0.9, 0.7, then 1.0: the fourth passes.
+    const std::vector<double> scores{0.5, 0.9, 0.7, 1.0};
+    std::vector<std::vector<SetPointRamp>> checked;
+    const auto result = plan_until_held_out_success(
+        planner, stop,
+        [&](const auto& plan) {
+            checked.push_back(plan.controls);
+            return scores.at(checked.size() - 1);
+        },
+        0.95);
+    REQUIRE(result.solved());
+    CHECK(result.passed);
+    CHECK(result.candidates == 4);
+    CHECK(result.best_success == 1.0);
+    CHECK(same_controls(result.best.controls, checked.back()));
+    for (std::size_t i = 1; i < checked.size(); ++i) CHECK_FALSE(same_controls(checked[i], checked[i - 1]));
+    CHECK(ParticleGoalBall(fs.task.goal).contains(result.best.beliefs.back()));
+
+    SUBCASE("no candidate passes: the best held-out success is returned, not the last") {
+        auto again = fs.planner(7);
+        Termination budget = Termination::after_iterations(40000);
+        std::size_t k = 0;
+        std::vector<double> costs;
+        const auto kept = plan_until_held_out_success(
+            again, budget,
+            [&](const auto& plan) {
+                costs.push_back(plan.cost);
+                return k++ == 1 ? 0.9 : 0.5;
+            },
+            0.95);
+        REQUIRE(kept.solved());
+        REQUIRE(kept.candidates >= 3);
+        CHECK_FALSE(kept.passed);
+        CHECK(kept.best_success == 0.9);
+        CHECK(kept.best.cost == costs.at(1));
+    }
+}
+
+TEST_CASE("Held-out check refuses a bad threshold and a success outside [0, 1]") {
+    const FreeSpaceTask fs;
+    auto planner = fs.planner(3);
+    Termination stop = Termination::after_iterations(20000);
+    auto one = [](const auto&) { return 1.0; };
+    CHECK_THROWS_WITH_AS(plan_until_held_out_success(planner, stop, one, std::nan("")),
+                         doctest::Contains("held_out.min_success"), InvalidInput);
+    CHECK_THROWS_WITH_AS(plan_until_held_out_success(planner, stop, one, 1.5), doctest::Contains("1.5"),
+                         InvalidInput);
+    CHECK_THROWS_WITH_AS(plan_until_held_out_success(planner, stop, [](const auto&) { return std::nan(""); }, 0.9),
+                         doctest::Contains("held-out success"), InvalidInput);
+}
