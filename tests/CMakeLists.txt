@@ -55,7 +55,8 @@ if(TARGET aobest::bullet)
 endif()
 
 if(TARGET aobest::simbody)
-    aobest_add_test_executable(aobest-simbody-tests backends/simbody/cxx20_headers.cpp)
+    aobest_add_test_executable(aobest-simbody-tests backends/simbody/cxx20_headers.cpp
+        backends/simbody/conformance.cpp)
     target_link_libraries(aobest-simbody-tests PRIVATE aobest::simbody)
 endif()
 add_test(NAME simbody.compat_header_refuses_unknown_simbody

@@ -6,6 +6,8 @@
 //       0.1 kg peg (its axis along z, driven-body inertia of
 //       `driven_body(solid_box(...), ApparentInertia{})`) over one wide floor
 //       whose top face is at z = floor_top_m
+//   static constexpr bool spin_locked_about_object_axis = ...;  // 5 DoF: the
+//       locked spin is about the object's axis (true) or world z (false)
 // and applies the suite with TEST_CASE_TEMPLATE_APPLY(aobest_conformance, ...).
 
 #include "aobest/aobest.hpp"
@@ -163,7 +165,17 @@ TEST_CASE_TEMPLATE_DEFINE("backend conformance", Fixture, aobest_conformance) {
         for (int a = 0; a < 3; ++a) {
             if (free[a]) CHECK(p.pose.position[a] != start.position[a]);
             if (!free[a]) CHECK(p.pose.position[a] == start.position[a]);
-            if (!free[a + 3]) CHECK(p.twist[a + 3] == 0.0);
+            if (!free[a + 3]) {
+                if constexpr (Fixture::spin_locked_about_object_axis) {
+                    // FreeLine-like: no spin about the object's own axis,
+                    // which agrees with a locked world axis to first order
+                    // in the tilt.
+                    const Vector3 own = p.pose.orientation.conjugate() * p.twist.tail<3>();
+                    CHECK(std::abs(own[a]) < 1e-12);
+                } else {
+                    CHECK(p.twist[a + 3] == 0.0);
+                }
+            }
             // About one free axis rotations commute: the locked components of
             // the rotation vector stay zero too.
             if (!free[a + 3] && free_rotations == 1) CHECK(r[a] == 0.0);

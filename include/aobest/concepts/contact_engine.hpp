@@ -21,7 +21,10 @@
 //    held during the next `step()`.
 //  - `step()` advances every enabled body by `time_step()` seconds. A body's
 //    result does not depend on the other bodies in the world.
-//  - Locked DoFs (`dof()`) stay exactly at their reset values.
+//  - Locked DoFs (`dof()`) stay exactly at their reset values. The spin
+//    locked in 5 DoF is about world z (Bullet's angular factor) or about the
+//    object's own axis (Simbody's FreeLine); the two agree to first order in
+//    the tilt, which stays small in assembly.
 //  - `penetration_depth(k)`: the deepest overlap of body k with the
 //    environment (m), 0 when apart.
 

@@ -4,6 +4,7 @@ namespace {
 
 struct AnalyticFixture {
     using engine_type = aobest::analytic::PlanarBoxEngine;
+    static constexpr bool spin_locked_about_object_axis = false;
 
     static engine_type engine(double floor_top_m) {
         using namespace aobest;

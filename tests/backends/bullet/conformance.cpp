@@ -12,6 +12,7 @@ static_assert(aobest::DynamicsBackend<aobest::AssemblyDynamics<BulletEngine>>);
 template <aobest::DofProjection Dof>
 struct BulletFixture {
     using engine_type = BulletEngine;
+    static constexpr bool spin_locked_about_object_axis = false;
 
     static engine_type engine(double floor_top_m) {
         using namespace aobest;

@@ -1,0 +1,358 @@
+#pragma once
+// The Simbody backend (Debian's Simbody 3.7). Models `ContactEngine`.
+//
+// One Simbody system per `make_world(n)`: n mobilized bodies on Ground, one
+// per particle, the mobilizer giving the DoF projection (`Free` 6-DoF,
+// `FreeLine` 5-DoF, `Planar` 3-DoF in the x-z plane), all in one contact
+// clique so that they touch the environment only. Contact is Simbody's own
+// `CompliantContactSubsystem`: every box becomes a triangle mesh, and
+// mesh-mesh pairs take the elastic-foundation model.
+//
+// Integration: a fixed-step semi-implicit (symplectic) Euler step written
+// here over Simbody's realized accelerations, the scheme of Simbody's
+// `SemiExplicitEulerIntegrator` and of Bullet. The state's time stays 0
+// (no force depends on time), so a step's bits cannot depend on how long
+// the world has run, and no integrator has to be re-initialized after a
+// restore or a change of the applied wrench. Rotations use Euler angles
+// (Simbody's `setUseEulerAngles`): no quaternion to renormalize, and the
+// singularity at 90° of tilt is far from any assembly motion.
+//
+// Build: link `aobest::simbody`, which also puts the C++20 compatibility
+// header first on the include path (cmake/aobest-simbody.cmake).
+
+#include "aobest/concepts/contact_engine.hpp"
+#include "aobest/errors.hpp"
+#include "aobest/geometry/box.hpp"
+#include "aobest/geometry/dof.hpp"
+#include "aobest/geometry/pose.hpp"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace aobest::simbody {
+
+/// The compliant contact (Hunt-Crossley dissipation, Stribeck friction). The
+/// contact is explicit in the step, so the defaults keep it stable at 1 ms
+/// for a driven body of about 1 kg: the elastic foundation's normal
+/// stiffness over a 1 cm² face is E A / t = 1e6 N/m (h ω ≈ 1 < 2), and the
+/// friction's regularizing slope μ N / v_t stays below 2 m / h.
+struct ContactParams {
+    double stiffness_Pa = 1e7;              ///< elastic-foundation modulus E
+    double layer_thickness_m = 1e-3;        ///< elastic layer t on each surface
+    double dissipation_s_per_m = 10.0;      ///< Hunt-Crossley c: large, so that an impact does not bounce
+    double friction = 0.3;                  ///< μ, static = dynamic
+    double transition_velocity_mps = 5e-3;  ///< v_t: slip speed below which friction is viscous
+    /// Longest mesh edges wanted. The elastic foundation puts its springs at
+    /// the faces of either mesh lying inside the other, so the part needs fine
+    /// faces and the environment far coarser ones; the cost grows with both.
+    double object_facet_edge_m = 0.0025;
+    double environment_facet_edge_m = 0.005;
+};
+
+struct SimbodyScene {
+    std::vector<Box> object;       ///< the moving part, boxes in its CoM frame
+    RigidInertia inertia;          ///< driven body: part plus robot's apparent inertia
+    std::vector<Box> environment;  ///< the static geometry, not empty
+    DofProjection dof = DofProjection::spatial6;
+    double time_step_s = 1e-3;
+    ContactParams contact;
+
+    void validate() const {
+        auto check_boxes = [](const std::vector<Box>& boxes, const std::string& name) {
+            if (boxes.empty()) detail::refuse(name, "[]", "must hold at least one box");
+            for (std::size_t i = 0; i < boxes.size(); ++i) {
+                const std::string f = name + "[" + std::to_string(i) + "]";
+                require_finite_entries(f + ".pose.position", boxes[i].pose.position);
+                require_finite_entries(f + ".pose.orientation", boxes[i].pose.orientation.coeffs());
+                for (int a = 0; a < 3; ++a)
+                    require_positive(f + ".half_extents[" + std::to_string(a) + "]", boxes[i].half_extents[a]);
+            }
+        };
+        check_boxes(object, "scene.object");
+        check_boxes(environment, "scene.environment");
+        require_positive("scene.inertia.mass_kg", inertia.mass_kg);
+        for (int a = 0; a < 3; ++a)
+            require_positive("scene.inertia.principal_inertia_kgm2[" + std::to_string(a) + "]",
+                             inertia.principal_inertia_kgm2[a]);
+        require_positive("scene.time_step_s", time_step_s);
+        require_positive("scene.contact.stiffness_Pa", contact.stiffness_Pa);
+        require_positive("scene.contact.layer_thickness_m", contact.layer_thickness_m);
+        require_non_negative("scene.contact.dissipation_s_per_m", contact.dissipation_s_per_m);
+        require_non_negative("scene.contact.friction", contact.friction);
+        require_positive("scene.contact.transition_velocity_mps", contact.transition_velocity_mps);
+        require_positive("scene.contact.object_facet_edge_m", contact.object_facet_edge_m);
+        require_positive("scene.contact.environment_facet_edge_m", contact.environment_facet_edge_m);
+    }
+};
+
+namespace internal {
+
+inline SimTK::Vec3 to_simtk(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
+inline Vector3 from_simtk(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+inline SimTK::Transform to_simtk(const Pose& p) {
+    const Eigen::Quaterniond& q = p.orientation;
+    return {SimTK::Rotation(SimTK::Quaternion(q.w(), q.x(), q.y(), q.z())), to_simtk(p.position)};
+}
+
+inline Pose from_simtk(const SimTK::Transform& x) {
+    const SimTK::Quaternion q = x.R().convertRotationToQuaternion();
+    return {from_simtk(x.p()), Eigen::Quaterniond(q[0], q[1], q[2], q[3])};
+}
+
+/// A box's faces as a closed triangle mesh whose edges are at most about `edge`.
+inline SimTK::ContactGeometry::TriangleMesh box_mesh(const Vector3& half_extents, double edge) {
+    const int resolution = std::max(1, static_cast<int>(std::lround(half_extents.maxCoeff() / edge)));
+    return SimTK::ContactGeometry::TriangleMesh(
+        SimTK::PolygonalMesh::createBrickMesh(to_simtk(half_extents), resolution));
+}
+
+/// Planar bodies: the mobilizer's F and M frames carry the plane. Their z
+/// axis is world y (the rotation axis), their x axis world x, their y axis
+/// world -z; the entries are exact, so the locked y stays exact.
+inline SimTK::Rotation plane_frame() {
+    return SimTK::Rotation(SimTK::Mat33(1, 0, 0,  //
+                                        0, 0, 1,  //
+                                        0, -1, 0),
+                           true);
+}
+
+/// The applied wrenches, one per body, held for the next step.
+class HeldWrenches : public SimTK::Force::Custom::Implementation {
+public:
+    std::vector<SimTK::MobilizedBody> bodies;
+    std::vector<SimTK::SpatialVec> wrenches;  ///< [torque, force], world frame, about the CoM
+
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+        for (std::size_t k = 0; k < bodies.size(); ++k) bodies[k].applyBodyForce(state, wrenches[k], body_forces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+};
+
+}  // namespace internal
+
+class SimbodyWorld {
+public:
+    SimbodyWorld(std::shared_ptr<const SimbodyScene> scene, std::size_t bodies)
+        : scene_(std::move(scene)), model_(std::make_unique<Model>(*scene_, bodies)) {}
+
+    void reset_body(std::size_t k, const Pose& pose, const Twist& twist) {
+        Model& m = *model_;
+        const SimTK::MobilizedBody& body = m.bodies[k];
+        if (scene_->dof == DofProjection::planar3) {
+            set_plane(k, pose);
+            // q = (rotation about world y, x, -z); u their rates.
+            const Eigen::Matrix3d r = pose.orientation.toRotationMatrix();
+            body.setOneQ(m.state, 0, std::atan2(r(0, 2), r(0, 0)));
+            body.setOneQ(m.state, 1, pose.position.x());
+            body.setOneQ(m.state, 2, -pose.position.z());
+            body.setOneU(m.state, 0, twist[4]);
+            body.setOneU(m.state, 1, twist[0]);
+            body.setOneU(m.state, 2, -twist[2]);
+        } else {
+            body.setQToFitTransform(m.state, internal::to_simtk(pose));
+            body.setUToFitVelocity(m.state, SimTK::SpatialVec(internal::to_simtk(twist.tail<3>()),
+                                                              internal::to_simtk(twist.head<3>())));
+        }
+        m.held->wrenches[k] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+    }
+
+    [[nodiscard]] Pose body_pose(std::size_t k) const {
+        model_->system.realize(model_->state, SimTK::Stage::Position);
+        return internal::from_simtk(model_->bodies[k].getBodyTransform(model_->state));
+    }
+
+    [[nodiscard]] Twist body_twist(std::size_t k) const {
+        model_->system.realize(model_->state, SimTK::Stage::Velocity);
+        const SimTK::SpatialVec& v = model_->bodies[k].getBodyVelocity(model_->state);
+        Twist t;
+        t << internal::from_simtk(v[1]), internal::from_simtk(v[0]);
+        return t;
+    }
+
+    void apply_wrench(std::size_t k, const Wrench& w) {
+        model_->held->wrenches[k] =
+            SimTK::SpatialVec(internal::to_simtk(w.tail<3>()), internal::to_simtk(w.head<3>()));
+    }
+
+    /// A disabled body is parked far from everything, at rest, and left out
+    /// of the step's kinematic update.
+    void set_enabled(std::size_t k, bool enabled) {
+        Model& m = *model_;
+        if (m.enabled[k] == enabled) return;
+        m.enabled[k] = enabled;
+        if (!enabled) m.park(k);
+    }
+
+    /// u += h u̇(q, u); q += h q̇(q, u⁺).
+    void step() {
+        Model& m = *model_;
+        const double h = scene_->time_step_s;
+        m.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the held wrenches changed
+        m.system.realize(m.state, SimTK::Stage::Acceleration);
+        m.rates = m.state.getUDot();
+        SimTK::Vector& u = m.state.updU();
+        for (std::size_t k = 0; k < m.bodies.size(); ++k)
+            if (m.enabled[k]) m.advance(u, m.bodies[k].getFirstUIndex(m.state), m.bodies[k].getNumU(m.state), h);
+        m.system.realize(m.state, SimTK::Stage::Velocity);
+        m.rates = m.state.getQDot();
+        SimTK::Vector& q = m.state.updQ();
+        for (std::size_t k = 0; k < m.bodies.size(); ++k)
+            if (m.enabled[k]) m.advance(q, m.bodies[k].getFirstQIndex(m.state), m.bodies[k].getNumQ(m.state), h);
+        for (auto& w : m.held->wrenches) w = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+    }
+
+    /// The deepest point of body k's boxes inside an environment box (m),
+    /// 0 when apart. Corners and edge midpoints are probed: the contact is
+    /// compliant, so this is the elastic layer's compression.
+    [[nodiscard]] double penetration_depth(std::size_t k) const {
+        const Pose body = body_pose(k);
+        double deepest = 0.0;
+        for (const Box& part : scene_->object) {
+            const Pose piece = compose(body, part.pose);
+            for (int corner = 0; corner < 27; ++corner) {
+                const Vector3 unit(corner % 3 - 1.0, (corner / 3) % 3 - 1.0, corner / 9 - 1.0);
+                if (unit.isZero()) continue;
+                const Vector3 point = piece.position + piece.orientation * unit.cwiseProduct(part.half_extents);
+                for (const Box& e : scene_->environment) {
+                    const Vector3 local = e.pose.orientation.conjugate() * (point - e.pose.position);
+                    const double depth = (e.half_extents - local.cwiseAbs()).minCoeff();
+                    deepest = std::max(deepest, depth);
+                }
+            }
+        }
+        return deepest;
+    }
+
+private:
+    // The Simbody system of one world. Simbody's subsystems refer to their
+    // system, so it lives at a fixed address behind a pointer.
+    struct Model {
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter{system};
+        SimTK::GeneralForceSubsystem forces{system};
+        SimTK::ContactTrackerSubsystem tracker{system};
+        SimTK::CompliantContactSubsystem contact{system, tracker};
+        std::vector<SimTK::MobilizedBody> bodies;
+        std::vector<double> plane_y;  ///< planar bodies: the y of their plane
+        std::vector<bool> enabled;
+        internal::HeldWrenches* held = nullptr;  ///< owned by its Force::Custom in `forces`
+        SimTK::State state;
+        SimTK::Vector rates;  ///< u̇, then q̇, of the step being taken
+
+        Model(const SimbodyScene& s, std::size_t n) {
+            const ContactParams& c = s.contact;
+            contact.setTransitionVelocity(c.transition_velocity_mps);
+            const SimTK::ContactMaterial material(c.stiffness_Pa, c.dissipation_s_per_m, c.friction, c.friction,
+                                                  0.0);
+            for (const Box& e : s.environment)
+                matter.Ground().updBody().addContactSurface(
+                    internal::to_simtk(e.pose),
+                    SimTK::ContactSurface(internal::box_mesh(e.half_extents, c.environment_facet_edge_m), material,
+                                          c.layer_thickness_m));
+            const SimTK::ContactCliqueId particles = SimTK::ContactSurface::createNewContactClique();
+            const Vector3& inertia = s.inertia.principal_inertia_kgm2;
+            SimTK::Body::Rigid body(SimTK::MassProperties(
+                s.inertia.mass_kg, SimTK::Vec3(0), SimTK::Inertia(inertia.x(), inertia.y(), inertia.z())));
+            for (const Box& part : s.object)
+                body.addContactSurface(internal::to_simtk(part.pose),
+                                       SimTK::ContactSurface(internal::box_mesh(part.half_extents, c.object_facet_edge_m),
+                                                             material, c.layer_thickness_m)
+                                           .joinClique(particles));
+            held = new internal::HeldWrenches;
+            const SimTK::Transform plane(internal::plane_frame(), SimTK::Vec3(0));
+            for (std::size_t k = 0; k < n; ++k) {
+                switch (s.dof) {
+                    case DofProjection::planar3:
+                        bodies.push_back(SimTK::MobilizedBody::Planar(matter.Ground(), plane, body, plane));
+                        break;
+                    case DofProjection::spatial5:
+                        bodies.push_back(SimTK::MobilizedBody::FreeLine(matter.Ground(), SimTK::Transform(), body,
+                                                                        SimTK::Transform()));
+                        break;
+                    case DofProjection::spatial6:
+                        bodies.push_back(SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), body,
+                                                                    SimTK::Transform()));
+                        break;
+                }
+            }
+            held->bodies = bodies;
+            held->wrenches.assign(n, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+            SimTK::Force::Custom(forces, held);
+            plane_y.assign(n, 0.0);
+            enabled.assign(n, false);
+            build_state();
+            for (std::size_t k = 0; k < n; ++k) park(k);
+        }
+
+        /// x[first, first + count) += h · rates[first, first + count)
+        void advance(SimTK::Vector& x, int first, int count, double h) const {
+            for (int i = first; i < first + count; ++i) x[i] += h * rates[i];
+        }
+
+        void build_state() {
+            system.realizeTopology();
+            SimTK::State fresh = system.getDefaultState();
+            matter.setUseEulerAngles(fresh, true);
+            system.realizeModel(fresh);
+            if (state.getSystemStage() >= SimTK::Stage::Model) {  // a rebuilt plane keeps every body's q and u
+                fresh.updQ() = state.getQ();
+                fresh.updU() = state.getU();
+            }
+            state = fresh;
+        }
+
+        /// Far from the environment and from every other body, at rest.
+        void park(std::size_t k) {
+            bodies[k].setQToFitTranslation(state, SimTK::Vec3(0.0, 0.0, 1e3 * (1.0 + static_cast<double>(k))));
+            bodies[k].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+        }
+    };
+
+    // A planar body moves in the plane through its reset pose's y. Moving
+    // the plane is a change of Simbody's topology: rare (the planner keeps
+    // y), so it is paid for when it happens.
+    void set_plane(std::size_t k, const Pose& pose) {
+        const Vector3 tilt = rotation_log(pose.orientation);
+        if (tilt.x() != 0.0 || tilt.z() != 0.0)
+            detail::refuse("pose.orientation", detail::describe(tilt.x()) + ", " + detail::describe(tilt.z()),
+                           "(rotation about x, z) must be 0 for a planar Simbody body: it turns about y only");
+        Model& m = *model_;
+        if (m.plane_y[k] == pose.position.y()) return;
+        m.plane_y[k] = pose.position.y();
+        m.bodies[k].setDefaultInboardFrame(
+            SimTK::Transform(internal::plane_frame(), SimTK::Vec3(0.0, pose.position.y(), 0.0)));
+        m.build_state();
+    }
+
+    std::shared_ptr<const SimbodyScene> scene_;
+    std::unique_ptr<Model> model_;
+};
+
+class SimbodyEngine {
+public:
+    using world_type = SimbodyWorld;
+
+    explicit SimbodyEngine(SimbodyScene scene) {
+        scene.validate();
+        scene_ = std::make_shared<const SimbodyScene>(std::move(scene));
+    }
+
+    [[nodiscard]] SimbodyWorld make_world(std::size_t bodies) const { return {scene_, bodies}; }
+    [[nodiscard]] double time_step() const noexcept { return scene_->time_step_s; }
+    [[nodiscard]] RigidInertia body_inertia() const noexcept { return scene_->inertia; }
+    [[nodiscard]] DofProjection dof() const noexcept { return scene_->dof; }
+    [[nodiscard]] const SimbodyScene& scene() const noexcept { return *scene_; }
+
+private:
+    std::shared_ptr<const SimbodyScene> scene_;
+};
+
+}  // namespace aobest::simbody
