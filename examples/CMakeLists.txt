@@ -1,4 +1,6 @@
-# Examples, the README's demo and the benchmark harness.
+# Examples, the README's demo and the benchmark harness. Each links the
+# physics backends that were found (AOBEST_BENCH_WITH_<BACKEND> tells the
+# sources which).
 function(aobest_add_example name)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE aobest::core)
@@ -7,27 +9,17 @@ function(aobest_add_example name)
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
         target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
     endif()
+    if(TARGET aobest::bullet)
+        target_link_libraries(${name} PRIVATE aobest::bullet)
+        target_compile_definitions(${name} PRIVATE AOBEST_BENCH_WITH_BULLET)
+    endif()
+    if(TARGET aobest::simbody)
+        target_link_libraries(${name} PRIVATE aobest::simbody)
+        target_compile_definitions(${name} PRIVATE AOBEST_BENCH_WITH_SIMBODY)
+    endif()
 endfunction()
 
 aobest_add_example(aobest-bench bench/aobest_bench.cpp)
-if(TARGET aobest::bullet)
-    target_link_libraries(aobest-bench PRIVATE aobest::bullet)
-    target_compile_definitions(aobest-bench PRIVATE AOBEST_BENCH_WITH_BULLET)
-endif()
 aobest_add_example(aobest-demo demo.cpp)
-if(TARGET aobest::bullet)
-    target_link_libraries(aobest-demo PRIVATE aobest::bullet)
-    target_compile_definitions(aobest-demo PRIVATE AOBEST_BENCH_WITH_BULLET)
-endif()
-
 aobest_add_example(aobest-physics-bench bench/physics_bench.cpp)
-if(TARGET aobest::bullet)
-    target_link_libraries(aobest-physics-bench PRIVATE aobest::bullet)
-    target_compile_definitions(aobest-physics-bench PRIVATE AOBEST_BENCH_WITH_BULLET)
-endif()
-
 aobest_add_example(aobest-plan plan_scene.cpp)
-if(TARGET aobest::bullet)
-    target_link_libraries(aobest-plan PRIVATE aobest::bullet)
-    target_compile_definitions(aobest-plan PRIVATE AOBEST_BENCH_WITH_BULLET)
-endif()

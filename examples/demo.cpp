@@ -62,7 +62,11 @@ int run(int argc, char** argv) {
     std::vector<QueryRecord> robust;
     for (const auto& [kind, particles] : {std::pair{PlannerKind::est, std::size_t{1}},
                                           std::pair{PlannerKind::ao_best, std::size_t{10}}}) {
-        const QueryOptions options{kind, particles, time_s, rollouts, true};
+        QueryOptions options;
+        options.planner = kind;
+        options.particles = particles;
+        options.time_s = time_s;
+        options.rollouts = rollouts;
         std::vector<QueryRecord> records;
         std::size_t solved = 0;
         for (std::size_t q = 0; q < queries; ++q) {

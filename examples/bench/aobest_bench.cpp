@@ -25,6 +25,8 @@ using namespace aobest::bench;
 constexpr const char* usage = R"(usage: aobest-bench [options]
   --scene NAME          scene to plan (default toy-peg); --list shows them
   --backend NAME        physics backend (default analytic)
+  --eval-backend NAME   evaluate the plans' rollouts on this backend instead (same scene):
+                        a plan made in one engine, run in another
   --scene-file PATH     plan the scene in a scene file (docs/scene-files.md) instead
   --planner KIND        est | best | ao-best (default best); est = one nominal particle
   --particles N         particles of B-EST and AO-B-EST (default 10)
@@ -54,14 +56,15 @@ PlannerKind parse_planner(const std::string& s) {
     throw UsageError("--planner: value '" + s + "' is not one of est, best, ao-best");
 }
 
-void write_json(const std::string& path, const SceneRunner& runner, const QueryOptions& options,
+void write_json(const std::string& path, const SceneRunner& runner, const std::string& eval_backend,
+                const QueryOptions& options,
                 std::uint64_t seed, std::size_t threads, const std::vector<QueryRecord>& records,
                 const Summary& summary, const std::vector<double>& checkpoints) {
     std::ofstream file(path);
     if (!file) throw UsageError("--json: cannot write '" + path + "'");
     JsonWriter json(file);
     json.begin_object();
-    json.field("scene", runner.scene).field("backend", runner.backend);
+    json.field("scene", runner.scene).field("backend", runner.backend).field("eval_backend", eval_backend);
     json.field("planner", to_string(options.planner));
     json.field("particles", options.planner == PlannerKind::est ? std::size_t{1} : options.particles);
     json.field("time_budget_s", options.time_s).field("rollouts", options.rollouts);
@@ -103,7 +106,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const QueryO
 
 int run(int argc, char** argv) {
     const Arguments args(argc, argv,
-                         {"--scene", "--scene-file", "--backend", "--planner", "--particles", "--time", "--queries", "--rollouts",
+                         {"--scene", "--scene-file", "--backend", "--eval-backend", "--planner", "--particles", "--time", "--queries", "--rollouts",
                           "--seed", "--threads", "--batch", "--held-out", "--held-out-min", "--tree", "--cost-at", "--json"},
                          {"--list", "--help"});
     if (args.has("--help")) {
@@ -143,6 +146,15 @@ int run(int argc, char** argv) {
                             ? scene_file_runner(args.text("--scene-file", ""), backend, particle_threads)
                             : find_scene(scene, backend, particle_threads);
     if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");
+    const std::string eval_backend = args.text("--eval-backend", backend);
+    if (eval_backend != backend) {
+        const auto evaluator = args.has("--scene-file")
+                                   ? scene_file_runner(args.text("--scene-file", ""), eval_backend, threads)
+                                   : find_scene(scene, eval_backend, threads);
+        if (!evaluator)
+            throw UsageError("--eval-backend: no scene '" + runner->scene + "' on backend '" + eval_backend + "'");
+        options.evaluate_with = evaluator->evaluate;
+    }
 
     const TerminalProgress progress;
     const std::string label = to_string(options.planner) + " " + runner->scene;
@@ -156,8 +168,8 @@ int run(int argc, char** argv) {
     progress.clear();
 
     const Summary summary = summarize(records);
-    std::printf("scene %s, backend %s, planner %s, particles %zu, %zu queries of %.3g s, %zu rollouts per plan\n",
-                runner->scene.c_str(), backend.c_str(), to_string(options.planner).c_str(),
+    std::printf("scene %s, backend %s (rollouts on %s), planner %s, particles %zu, %zu queries of %.3g s, %zu rollouts per plan\n",
+                runner->scene.c_str(), backend.c_str(), eval_backend.c_str(), to_string(options.planner).c_str(),
                 options.planner == PlannerKind::est ? std::size_t{1} : options.particles, queries, options.time_s,
                 options.rollouts);
     std::printf("  solve rate               %.3f\n", summary.solve_rate);
@@ -175,7 +187,7 @@ int run(int argc, char** argv) {
         std::printf("  at %6.3g s: %5.1f %% solved, median best cost %.4f\n", t, 100.0 * c.solved_fraction,
                     c.median_cost);
     }
-    if (args.has("--json")) write_json(args.text("--json", ""), *runner, options, seed, threads, records, summary, checkpoints);
+    if (args.has("--json")) write_json(args.text("--json", ""), *runner, eval_backend, options, seed, threads, records, summary, checkpoints);
     return 0;
 }
 

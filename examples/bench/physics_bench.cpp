@@ -145,14 +145,30 @@ int run(int argc, char** argv) {
     const analytic::ToyPeg toy = analytic::toy_peg();
     for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
         print("analytic", "toy-peg", n, measure(analytic::PlanarBoxEngine(toy.scene), toy.task, n, seconds, repeats));
+    [[maybe_unused]] const SceneFile peg = load_scene_file(shipped_scene("peg-3d"));
+    [[maybe_unused]] Figures bullet_at[2], simbody_at[2];
 #ifdef AOBEST_BENCH_WITH_BULLET
-    const SceneFile peg = load_scene_file(shipped_scene("peg-3d"));
-    for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
-        print("bullet", "peg-3d", n,
-              measure(bullet::BulletEngine(bullet::scene_from(peg)), peg.task, n, seconds, repeats));
+    for (const std::size_t n : {std::size_t{1}, std::size_t{10}}) {
+        bullet_at[n / 10] = measure(bullet::BulletEngine(bullet::scene_from(peg)), peg.task, n, seconds, repeats);
+        print("bullet", "peg-3d", n, bullet_at[n / 10]);
+    }
+#endif
+#ifdef AOBEST_BENCH_WITH_SIMBODY
+    for (const std::size_t n : {std::size_t{1}, std::size_t{10}}) {
+        simbody_at[n / 10] = measure(simbody::SimbodyEngine(simbody::scene_from(peg)), peg.task, n, seconds, repeats);
+        print("simbody", "peg-3d", n, simbody_at[n / 10]);
+    }
 #endif
     std::printf("steps/s: particle-steps of 1 ms per second, one thread; overhead: planning time outside the "
-                "physics step\n\n");
+                "physics step\n");
+#if defined(AOBEST_BENCH_WITH_BULLET) && defined(AOBEST_BENCH_WITH_SIMBODY)
+    for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
+        std::printf("Bullet / Simbody, N = %zu, this run: %.1fx in contact, %.1fx in free space, %.1fx expansions/s\n",
+                    n, bullet_at[n / 10].contact_steps / simbody_at[n / 10].contact_steps,
+                    bullet_at[n / 10].free_steps / simbody_at[n / 10].free_steps,
+                    bullet_at[n / 10].expansions / simbody_at[n / 10].expansions);
+#endif
+    std::printf("\n");
     for (const std::size_t batch : {std::size_t{1}, std::size_t{4}}) {
         thread_speedup("analytic", analytic::PlanarBoxEngine(toy.scene), toy.task, 3000, batch);
 #ifdef AOBEST_BENCH_WITH_BULLET

@@ -27,6 +27,20 @@ enum class PlannerKind { est, best, ao_best };
     return "ao-best";
 }
 
+/// Monte-Carlo success of a plan's controls over `rollouts` fresh grasps.
+using Evaluator = std::function<double(const std::vector<SetPointRamp>& controls, std::size_t rollouts,
+                                       std::uint64_t seed)>;
+
+/// The evaluator on `dynamics` for `task`'s start distribution and goal.
+template <class Dynamics>
+double evaluate_controls(const Dynamics& dynamics, const AssemblyTask& task, const std::vector<SetPointRamp>& controls,
+                         std::size_t rollouts, std::uint64_t seed) {
+    auto workspace = dynamics.make_workspace();
+    return evaluate_plan(dynamics, controls, task.start_distribution(), ParticleGoalBall(task.goal), rollouts, seed,
+                         workspace)
+        .success_rate();
+}
+
 struct QueryOptions {
     PlannerKind planner = PlannerKind::best;
     std::size_t particles = 10;  ///< ignored by est (one nominal particle)
@@ -39,6 +53,9 @@ struct QueryOptions {
     /// restart below `held_out_min_success` (planners/held_out_check.hpp); 0 = off
     std::size_t held_out = 0;
     double held_out_min_success = 0.96;
+    /// Evaluates the plans instead of the planning dynamics (cross-engine
+    /// evaluation); empty = the planning dynamics.
+    Evaluator evaluate_with;
 };
 
 struct QueryRecord {
@@ -85,11 +102,9 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
         for (const auto& p : result.cost_history) record.cost_history.emplace_back(p.elapsed_s, p.best_cost);
         plan = std::move(result.best);
     } else if (options.held_out > 0) {
-        auto workspace = dynamics.make_workspace();
         auto success_of = [&](const auto& candidate) {
-            return evaluate_plan(dynamics, candidate.controls, task.start_distribution(), ParticleGoalBall(task.goal),
-                                 options.held_out, Rng::derive_seed(seed, 0x4E1D), workspace)
-                .success_rate();
+            return evaluate_controls(dynamics, task, candidate.controls, options.held_out,
+                                     Rng::derive_seed(seed, 0x4E1D));
         };
         auto result = plan_until_held_out_success(planner, stop, success_of, options.held_out_min_success);
         record.held_out_success = result.best_success;
@@ -109,11 +124,10 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     record.plan_duration_s = plan.duration_s();
     record.controls = plan.controls;
     if (options.rollouts > 0) {
-        auto workspace = dynamics.make_workspace();
-        record.eval_success = evaluate_plan(dynamics, plan.controls, task.start_distribution(),
-                                            ParticleGoalBall(task.goal), options.rollouts,
-                                            Rng::derive_seed(seed, 0xE7A1), workspace)
-                                  .success_rate();
+        const std::uint64_t eval_seed = Rng::derive_seed(seed, 0xE7A1);
+        record.eval_success = options.evaluate_with
+                                  ? options.evaluate_with(plan.controls, options.rollouts, eval_seed)
+                                  : evaluate_controls(dynamics, task, plan.controls, options.rollouts, eval_seed);
     }
     return record;
 }

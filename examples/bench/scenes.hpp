@@ -11,6 +11,9 @@
 #ifdef AOBEST_BENCH_WITH_BULLET
 #include <aobest/backends/bullet/from_scene_file.hpp>
 #endif
+#ifdef AOBEST_BENCH_WITH_SIMBODY
+#include <aobest/backends/simbody/from_scene_file.hpp>
+#endif
 
 #include <functional>
 #include <memory>
@@ -24,6 +27,7 @@ struct SceneRunner {
     std::string scene;
     std::string backend;
     std::function<QueryRecord(const QueryOptions&, std::uint64_t seed, const ProgressLine&)> run;
+    Evaluator evaluate;  ///< rollouts on this runner's dynamics
 };
 
 struct SceneEntry {
@@ -36,9 +40,13 @@ struct SceneEntry {
 template <class Dynamics>
 SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Dynamics dynamics) {
     auto shared = std::make_shared<const Dynamics>(std::move(dynamics));
-    SceneRunner runner{std::move(scene), std::move(backend), {}};
+    SceneRunner runner{std::move(scene), std::move(backend), {}, {}};
     runner.run = [shared, task](const QueryOptions& options, std::uint64_t seed, const ProgressLine& progress) {
         return run_query(*shared, task, options, seed, progress);
+    };
+    runner.evaluate = [shared, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
+                                     std::uint64_t seed) {
+        return evaluate_controls(*shared, task, controls, rollouts, seed);
     };
     return runner;
 }
@@ -64,6 +72,12 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
                            AssemblyDynamics<bullet::BulletEngine>(bullet::BulletEngine(bullet::scene_from(file)),
                                                                   file.task.assembly));
 #endif
+#ifdef AOBEST_BENCH_WITH_SIMBODY
+    if (backend == "simbody")
+        return make_runner(name, backend, file.task,
+                           AssemblyDynamics<simbody::SimbodyEngine>(simbody::SimbodyEngine(simbody::scene_from(file)),
+                                                                    file.task.assembly));
+#endif
     return std::nullopt;
 }
 
@@ -82,6 +96,12 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
          [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-3d"), "bullet", threads); }},
         {"peg-5d", "bullet",
          [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-5d"), "bullet", threads); }},
+#endif
+#ifdef AOBEST_BENCH_WITH_SIMBODY
+        {"peg-3d", "simbody",
+         [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-3d"), "simbody", threads); }},
+        {"peg-5d", "simbody",
+         [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-5d"), "simbody", threads); }},
 #endif
     };
     return entries;

@@ -38,21 +38,24 @@
 namespace aobest::simbody {
 
 /// The compliant contact (Hunt-Crossley dissipation, Stribeck friction). The
-/// contact is explicit in the step, so the defaults keep it stable at 1 ms
-/// for a driven body of about 1 kg: the elastic foundation's normal
-/// stiffness over a 1 cm² face is E A / t = 1e6 N/m (h ω ≈ 1 < 2), and the
-/// friction's regularizing slope μ N / v_t stays below 2 m / h.
+/// contact force is explicit in the step, so the defaults are chosen for a
+/// driven body of about 1 kg at 1 ms: the elastic foundation's normal
+/// stiffness over a 1 cm² face is E A / t = 3e5 N/m (h ω ≈ 0.5; stiffer
+/// contact rebounds off an impact within one step), it sinks 0.05 mm under
+/// 15 N, the dissipation stops a 0.2 m/s impact with a rebound of under
+/// 0.1 m/s, and the friction's regularizing slope μ N / v_t stays below
+/// 2 m / h.
 struct ContactParams {
-    double stiffness_Pa = 1e7;              ///< elastic-foundation modulus E
+    double stiffness_Pa = 3e6;              ///< elastic-foundation modulus E
     double layer_thickness_m = 1e-3;        ///< elastic layer t on each surface
-    double dissipation_s_per_m = 10.0;      ///< Hunt-Crossley c: large, so that an impact does not bounce
+    double dissipation_s_per_m = 7.0;       ///< Hunt-Crossley c: large, so that an impact does not bounce
     double friction = 0.3;                  ///< μ, static = dynamic
     double transition_velocity_mps = 5e-3;  ///< v_t: slip speed below which friction is viscous
     /// Longest mesh edges wanted. The elastic foundation puts its springs at
     /// the faces of either mesh lying inside the other, so the part needs fine
     /// faces and the environment far coarser ones; the cost grows with both.
-    double object_facet_edge_m = 0.0025;
-    double environment_facet_edge_m = 0.005;
+    double object_facet_edge_m = 0.005;
+    double environment_facet_edge_m = 0.01;
 };
 
 struct SimbodyScene {

@@ -1,0 +1,25 @@
+#pragma once
+// A Simbody scene from a scene file (io/scene_file.hpp): boxes only; the
+// file's friction, the compliant-contact defaults otherwise.
+
+#include "aobest/backends/simbody/simbody_engine.hpp"
+#include "aobest/io/scene_file.hpp"
+
+namespace aobest::simbody {
+
+[[nodiscard]] inline SimbodyScene scene_from(const SceneFile& file) {
+    if (!file.part_meshes.empty() || !file.environment_meshes.empty())
+        detail::refuse(file.part_meshes.empty() ? "environment.meshes" : "part.meshes",
+                       file.part_meshes.empty() ? file.environment_meshes[0].path : file.part_meshes[0].path,
+                       "cannot be used: the Simbody backend takes boxes only");
+    SimbodyScene scene;
+    scene.object = file.part;
+    scene.inertia = file.driven_inertia();
+    scene.environment = file.environment;
+    scene.dof = file.task.dof;
+    scene.time_step_s = file.time_step_s;
+    scene.contact.friction = file.contact.friction;
+    return scene;
+}
+
+}  // namespace aobest::simbody
