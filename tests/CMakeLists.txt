@@ -56,8 +56,9 @@ endif()
 
 if(TARGET aobest::simbody)
     aobest_add_test_executable(aobest-simbody-tests backends/simbody/cxx20_headers.cpp
-        backends/simbody/conformance.cpp)
+        backends/simbody/conformance.cpp backends/simbody/peg.cpp)
     target_link_libraries(aobest-simbody-tests PRIVATE aobest::simbody)
+    target_compile_definitions(aobest-simbody-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
 add_test(NAME simbody.compat_header_refuses_unknown_simbody
     COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compat-refuses"

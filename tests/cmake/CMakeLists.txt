@@ -43,5 +43,6 @@ if(TARGET aobest::bullet)
     aobest_find_package_consumer(find_package_bullet "consumer: peg rests at")
 endif()
 if(TARGET aobest::simbody)
-    aobest_find_package_consumer(find_package_simbody "consumer: fell 1.226250 m in 0.5 s, index compare ok")
+    aobest_find_package_consumer(find_package_simbody
+        "consumer: fell 1.226250 m in 0.5 s, index compare ok, peg rests at z = -0.005")
 endif()
