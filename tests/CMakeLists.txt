@@ -68,3 +68,27 @@ set_tests_properties(simbody.compat_header_refuses_unknown_simbody PROPERTIES
 
 add_subdirectory(static/compile_fail)
 add_subdirectory(cmake)
+
+# The harness, end to end: a plan made in one engine is rolled out in the
+# other, and options that cannot go together are refused by name.
+if(TARGET aobest-bench)
+    add_test(NAME harness.refuses_held_out_with_ao_best
+        COMMAND aobest-bench --scene toy-peg --planner ao-best --held-out 10 --queries 1 --time 1)
+    set_tests_properties(harness.refuses_held_out_with_ao_best PROPERTIES
+        PASS_REGULAR_EXPRESSION "--held-out: checks est and best plans")
+    add_test(NAME harness.refuses_unknown_eval_backend
+        COMMAND aobest-bench --scene toy-peg --eval-backend warp --queries 1 --time 1)
+    set_tests_properties(harness.refuses_unknown_eval_backend PROPERTIES
+        PASS_REGULAR_EXPRESSION "--eval-backend: no scene 'toy-peg' on backend 'warp'")
+    add_test(NAME harness.held_out_check
+        COMMAND aobest-bench --scene toy-peg --planner best --held-out 20 --queries 2 --time 5 --rollouts 20)
+    set_tests_properties(harness.held_out_check PROPERTIES
+        PASS_REGULAR_EXPRESSION "held-out check passed +[0-2] of 2 queries")
+    if(TARGET aobest::bullet AND TARGET aobest::simbody)
+        add_test(NAME harness.cross_engine_rollouts
+            COMMAND aobest-bench --scene peg-3d --backend bullet --eval-backend simbody --planner est
+                --queries 1 --time 20 --rollouts 10 --threads 2)
+        set_tests_properties(harness.cross_engine_rollouts PROPERTIES
+            PASS_REGULAR_EXPRESSION "backend bullet \\(rollouts on simbody\\).*solve rate +1.000")
+    endif()
+endif()
