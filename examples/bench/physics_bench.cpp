@@ -70,10 +70,11 @@ Figures measure(const Engine& engine, AssemblyTask task, std::size_t particles, 
     b[0] = -0.04;
     b[4] = 0.2;
     const std::vector<SetPointRamp> sweep{{a, 0.2}, {b, 0.2}, {Twist::Zero(), 0.2}};
-    // Contact: start touching the top face beside the hole, pressed 8 mm
-    // into it, and slide back and forth along it.
+    // Contact: beside the hole, 8 mm above the top face (more than 3 σ of
+    // the grasp noise, so that no particle starts inside the block), press
+    // the set point 8 mm into the face, and slide back and forth along it.
     AssemblyTask touching = task;
-    touching.start.position = Vector3(-0.015, 0.0, task.start.position.z() - 0.015);
+    touching.start.position = Vector3(-0.015, 0.0, task.start.position.z() - 0.007);
     Twist press = Twist::Zero(), left = Twist::Zero(), right = Twist::Zero();
     press[2] = -0.04;
     left[0] = -0.01;
