@@ -54,6 +54,15 @@ struct SceneFile {
     std::size_t particles = 10;         ///< N of B-EST
     double time_budget_s = 60.0;        ///< planning budget per query
 
+    /// For backends that take boxes only: refuses the first mesh, naming its
+    /// field and file.
+    void require_no_meshes(const std::string& backend) const {
+        if (!part_meshes.empty() || !environment_meshes.empty())
+            detail::refuse(part_meshes.empty() ? "environment.meshes" : "part.meshes",
+                           part_meshes.empty() ? environment_meshes[0].path : part_meshes[0].path,
+                           "cannot be used: the " + backend + " backend takes boxes only");
+    }
+
     /// The driven body: the part as a solid box of its bounding extents
     /// (boxes and the vertices of its mesh pieces, in the part frame), plus
     /// the robot's apparent inertia.

@@ -13,10 +13,7 @@ namespace aobest::analytic {
 [[nodiscard]] inline PlanarBoxScene scene_from(const SceneFile& file) {
     if (file.task.dof != DofProjection::planar3)
         detail::refuse("dof", std::string(to_string(file.task.dof)), "must be \"3d\" for the analytic backend");
-    if (!file.part_meshes.empty() || !file.environment_meshes.empty())
-        detail::refuse(file.part_meshes.empty() ? "environment.meshes" : "part.meshes",
-                       file.part_meshes.empty() ? file.environment_meshes[0].path : file.part_meshes[0].path,
-                       "cannot be used: the analytic backend takes boxes only");
+    file.require_no_meshes("analytic");
     auto axis_aligned = [](const Box& b, const std::string& field) {
         if (rotation_log(b.pose.orientation).norm() != 0.0)
             detail::refuse(field + ".rotation_rad", detail::describe(rotation_log(b.pose.orientation).norm()),

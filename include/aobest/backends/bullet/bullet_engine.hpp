@@ -66,20 +66,11 @@ struct BulletScene {
                               const std::string& name) {
             if (boxes.empty() && pieces.empty()) detail::refuse(name, "[]", "must hold at least one box or piece");
             for (std::size_t i = 0; i < pieces.size(); ++i) check_piece(pieces[i], name + "_pieces[" + std::to_string(i) + "]");
-            for (std::size_t i = 0; i < boxes.size(); ++i) {
-                const std::string f = name + "[" + std::to_string(i) + "]";
-                require_finite_entries(f + ".pose.position", boxes[i].pose.position);
-                require_finite_entries(f + ".pose.orientation", boxes[i].pose.orientation.coeffs());
-                for (int a = 0; a < 3; ++a)
-                    require_positive(f + ".half_extents[" + std::to_string(a) + "]", boxes[i].half_extents[a]);
-            }
+            validate_boxes(boxes, name);
         };
         check_boxes(object, object_pieces, "scene.object");
         check_boxes(environment, environment_pieces, "scene.environment");
-        require_positive("scene.inertia.mass_kg", inertia.mass_kg);
-        for (int a = 0; a < 3; ++a)
-            require_positive("scene.inertia.principal_inertia_kgm2[" + std::to_string(a) + "]",
-                             inertia.principal_inertia_kgm2[a]);
+        inertia.validate("scene.inertia");
         require_positive("scene.time_step_s", time_step_s);
         require_positive("scene.contact.margin_m", contact.margin_m);
         require_non_negative("scene.contact.object_friction", contact.object_friction);

@@ -8,10 +8,7 @@
 namespace aobest::simbody {
 
 [[nodiscard]] inline SimbodyScene scene_from(const SceneFile& file) {
-    if (!file.part_meshes.empty() || !file.environment_meshes.empty())
-        detail::refuse(file.part_meshes.empty() ? "environment.meshes" : "part.meshes",
-                       file.part_meshes.empty() ? file.environment_meshes[0].path : file.part_meshes[0].path,
-                       "cannot be used: the Simbody backend takes boxes only");
+    file.require_no_meshes("Simbody");
     SimbodyScene scene;
     scene.object = file.part;
     scene.inertia = file.driven_inertia();

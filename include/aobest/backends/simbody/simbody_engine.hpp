@@ -69,20 +69,11 @@ struct SimbodyScene {
     void validate() const {
         auto check_boxes = [](const std::vector<Box>& boxes, const std::string& name) {
             if (boxes.empty()) detail::refuse(name, "[]", "must hold at least one box");
-            for (std::size_t i = 0; i < boxes.size(); ++i) {
-                const std::string f = name + "[" + std::to_string(i) + "]";
-                require_finite_entries(f + ".pose.position", boxes[i].pose.position);
-                require_finite_entries(f + ".pose.orientation", boxes[i].pose.orientation.coeffs());
-                for (int a = 0; a < 3; ++a)
-                    require_positive(f + ".half_extents[" + std::to_string(a) + "]", boxes[i].half_extents[a]);
-            }
+            validate_boxes(boxes, name);
         };
         check_boxes(object, "scene.object");
         check_boxes(environment, "scene.environment");
-        require_positive("scene.inertia.mass_kg", inertia.mass_kg);
-        for (int a = 0; a < 3; ++a)
-            require_positive("scene.inertia.principal_inertia_kgm2[" + std::to_string(a) + "]",
-                             inertia.principal_inertia_kgm2[a]);
+        inertia.validate("scene.inertia");
         require_positive("scene.time_step_s", time_step_s);
         require_positive("scene.contact.stiffness_Pa", contact.stiffness_Pa);
         require_positive("scene.contact.layer_thickness_m", contact.layer_thickness_m);
@@ -185,8 +176,8 @@ public:
             SimTK::SpatialVec(internal::to_simtk(w.tail<3>()), internal::to_simtk(w.head<3>()));
     }
 
-    /// A disabled body is parked far from everything, at rest, and left out
-    /// of the step's kinematic update.
+    /// A disabled body is parked far from everything, at rest and unloaded:
+    /// its u̇ and q̇ are then exactly 0, so the step leaves it where it is.
     void set_enabled(std::size_t k, bool enabled) {
         Model& m = *model_;
         if (m.enabled[k] == enabled) return;
@@ -201,14 +192,10 @@ public:
         m.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the held wrenches changed
         m.system.realize(m.state, SimTK::Stage::Acceleration);
         m.rates = m.state.getUDot();
-        SimTK::Vector& u = m.state.updU();
-        for (std::size_t k = 0; k < m.bodies.size(); ++k)
-            if (m.enabled[k]) m.advance(u, m.bodies[k].getFirstUIndex(m.state), m.bodies[k].getNumU(m.state), h);
+        m.state.updU() += h * m.rates;
         m.system.realize(m.state, SimTK::Stage::Velocity);
         m.rates = m.state.getQDot();
-        SimTK::Vector& q = m.state.updQ();
-        for (std::size_t k = 0; k < m.bodies.size(); ++k)
-            if (m.enabled[k]) m.advance(q, m.bodies[k].getFirstQIndex(m.state), m.bodies[k].getNumQ(m.state), h);
+        m.state.updQ() += h * m.rates;
         for (auto& w : m.held->wrenches) w = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
     }
 
@@ -245,7 +232,7 @@ private:
         SimTK::CompliantContactSubsystem contact{system, tracker};
         std::vector<SimTK::MobilizedBody> bodies;
         std::vector<double> plane_y;  ///< planar bodies: the y of their plane
-        std::vector<bool> enabled;
+        std::vector<bool> enabled;  ///< only to make set_enabled idempotent
         internal::HeldWrenches* held = nullptr;  ///< owned by its Force::Custom in `forces`
         SimTK::State state;
         SimTK::Vector rates;  ///< u̇, then q̇, of the step being taken
@@ -295,11 +282,6 @@ private:
             for (std::size_t k = 0; k < n; ++k) park(k);
         }
 
-        /// x[first, first + count) += h · rates[first, first + count)
-        void advance(SimTK::Vector& x, int first, int count, double h) const {
-            for (int i = first; i < first + count; ++i) x[i] += h * rates[i];
-        }
-
         void build_state() {
             system.realizeTopology();
             SimTK::State fresh = system.getDefaultState();
@@ -316,6 +298,7 @@ private:
         void park(std::size_t k) {
             bodies[k].setQToFitTranslation(state, SimTK::Vec3(0.0, 0.0, 1e3 * (1.0 + static_cast<double>(k))));
             bodies[k].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+            held->wrenches[k] = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
         }
     };
 
