@@ -3,7 +3,8 @@
 # apt-get (as root, or through sudo). Does nothing when all are there.
 set -euo pipefail
 
-packages=(cmake g++ make pkg-config libeigen3-dev doctest-dev libbullet-dev libtinyobjloader-dev libsimbody-dev)
+packages=(cmake g++ make pkg-config libeigen3-dev doctest-dev libbullet-dev libtinyobjloader-dev libsimbody-dev
+          libboost-dev libopenmpi-dev openmpi-bin python3-matplotlib)
 
 missing=()
 for package in "${packages[@]}"; do

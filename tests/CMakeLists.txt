@@ -92,3 +92,16 @@ if(TARGET aobest-bench)
             PASS_REGULAR_EXPRESSION "backend bullet \\(rollouts on simbody\\).*solve rate +1.000")
     endif()
 endif()
+
+# The campaign runner: the Table I statistics against published values, and
+# the quick campaigns under mpirun -np 2 (the same JSON as one rank, and
+# every figure drawn from what they write).
+find_package(Boost 1.74 CONFIG)
+if(Boost_FOUND)
+    aobest_add_test_executable(aobest-bench-tests bench/statistics.cpp)
+    target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
+    target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/bench")
+endif()
+if(TARGET aobest-campaign)
+    add_subdirectory(campaign)
+endif()

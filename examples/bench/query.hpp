@@ -27,24 +27,26 @@ enum class PlannerKind { est, best, ao_best };
     return "ao-best";
 }
 
-/// Monte-Carlo success of a plan's controls over `rollouts` fresh grasps.
-using Evaluator = std::function<double(const std::vector<SetPointRamp>& controls, std::size_t rollouts,
-                                       std::uint64_t seed)>;
+/// Monte-Carlo rollouts of a plan's controls over `rollouts` fresh grasps.
+using Evaluator = std::function<EvaluationResult(const std::vector<SetPointRamp>& controls, std::size_t rollouts,
+                                                 std::uint64_t seed)>;
 
 /// The evaluator on `dynamics` for `task`'s start distribution and goal.
 template <class Dynamics>
-double evaluate_controls(const Dynamics& dynamics, const AssemblyTask& task, const std::vector<SetPointRamp>& controls,
+EvaluationResult evaluate_controls(const Dynamics& dynamics, const AssemblyTask& task, const std::vector<SetPointRamp>& controls,
                          std::size_t rollouts, std::uint64_t seed) {
     auto workspace = dynamics.make_workspace();
     return evaluate_plan(dynamics, controls, task.start_distribution(), ParticleGoalBall(task.goal), rollouts, seed,
-                         workspace)
-        .success_rate();
+                         workspace);
 }
 
 struct QueryOptions {
     PlannerKind planner = PlannerKind::best;
     std::size_t particles = 10;  ///< ignored by est (one nominal particle)
     double time_s = 10.0;        ///< wall-clock budget per query
+    /// expansions per query, whichever of the two comes first; 0 = time only.
+    /// With a large time, it makes a query's tree independent of the machine.
+    std::size_t iterations = 0;
     std::size_t rollouts = 0;    ///< Monte-Carlo evaluation per plan; 0 = none
     bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart
     std::size_t batch_size = 1;         ///< BestParams::batch_size
@@ -91,7 +93,7 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     planning.planner.batch_size = options.batch_size;
     planning.planner.expansion_threads = options.expansion_threads;
     auto planner = make_best(dynamics, planning, task.start_belief(options.particles, seed, nominal), seed);
-    Termination stop(options.time_s);
+    Termination stop(options.time_s, options.iterations > 0 ? options.iterations : Termination::unlimited_iterations);
     if (progress) stop.on_progress(progress, 0.2);
 
     QueryRecord record;
@@ -104,7 +106,8 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     } else if (options.held_out > 0) {
         auto success_of = [&](const auto& candidate) {
             return evaluate_controls(dynamics, task, candidate.controls, options.held_out,
-                                     Rng::derive_seed(seed, 0x4E1D));
+                                     Rng::derive_seed(seed, 0x4E1D))
+                .success_rate();
         };
         auto result = plan_until_held_out_success(planner, stop, success_of, options.held_out_min_success);
         record.held_out_success = result.best_success;
@@ -125,9 +128,10 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     record.controls = plan.controls;
     if (options.rollouts > 0) {
         const std::uint64_t eval_seed = Rng::derive_seed(seed, 0xE7A1);
-        record.eval_success = options.evaluate_with
-                                  ? options.evaluate_with(plan.controls, options.rollouts, eval_seed)
-                                  : evaluate_controls(dynamics, task, plan.controls, options.rollouts, eval_seed);
+        record.eval_success = (options.evaluate_with
+                                   ? options.evaluate_with(plan.controls, options.rollouts, eval_seed)
+                                   : evaluate_controls(dynamics, task, plan.controls, options.rollouts, eval_seed))
+                                  .success_rate();
     }
     return record;
 }

@@ -15,6 +15,7 @@
 #include <aobest/backends/simbody/from_scene_file.hpp>
 #endif
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -28,6 +29,11 @@ struct SceneRunner {
     std::string backend;
     std::function<QueryRecord(const QueryOptions&, std::uint64_t seed, const ProgressLine&)> run;
     Evaluator evaluate;  ///< rollouts on this runner's dynamics
+    /// The planning belief of a query (particles, seed, nominal as in
+    /// run_query) at every knot of `controls`: the start, then one per segment.
+    std::function<std::vector<ParticleBelief>(const std::vector<SetPointRamp>& controls, std::size_t particles,
+                                              std::uint64_t seed, bool nominal)>
+        knots;
 };
 
 struct SceneEntry {
@@ -40,13 +46,18 @@ struct SceneEntry {
 template <class Dynamics>
 SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Dynamics dynamics) {
     auto shared = std::make_shared<const Dynamics>(std::move(dynamics));
-    SceneRunner runner{std::move(scene), std::move(backend), {}, {}};
+    SceneRunner runner{std::move(scene), std::move(backend), {}, {}, {}};
     runner.run = [shared, task](const QueryOptions& options, std::uint64_t seed, const ProgressLine& progress) {
         return run_query(*shared, task, options, seed, progress);
     };
     runner.evaluate = [shared, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
                                      std::uint64_t seed) {
         return evaluate_controls(*shared, task, controls, rollouts, seed);
+    };
+    runner.knots = [shared, task](const std::vector<SetPointRamp>& controls, std::size_t particles,
+                                  std::uint64_t seed, bool nominal) {
+        auto workspace = shared->make_workspace();
+        return replay(*shared, task.start_belief(particles, seed, nominal), controls, workspace).beliefs;
     };
     return runner;
 }
@@ -81,29 +92,33 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     return std::nullopt;
 }
 
+/// The paper's five benchmarks, shipped as scene files.
+inline constexpr std::array<const char*, 5> paper_benchmarks{"peg-3d", "peg-5d", "puzzle-3d", "puzzle-5d", "rail-3d"};
+
 [[nodiscard]] inline const std::vector<SceneEntry>& scene_registry() {
-    static const std::vector<SceneEntry> entries{
-        {"toy-peg", "analytic",
-         [](std::size_t threads) {
-             analytic::ToyPeg toy = analytic::toy_peg();
-             toy.task.assembly.threads = threads;
-             return make_runner("toy-peg", "analytic", toy.task,
-                                AssemblyDynamics<analytic::PlanarBoxEngine>(analytic::PlanarBoxEngine(toy.scene),
-                                                                            toy.task.assembly));
-         }},
+    static const std::vector<SceneEntry> entries = [] {
+        std::vector<SceneEntry> list{
+            {"toy-peg", "analytic", [](std::size_t threads) {
+                 analytic::ToyPeg toy = analytic::toy_peg();
+                 toy.task.assembly.threads = threads;
+                 return make_runner("toy-peg", "analytic", toy.task,
+                                    AssemblyDynamics<analytic::PlanarBoxEngine>(analytic::PlanarBoxEngine(toy.scene),
+                                                                                toy.task.assembly));
+             }}};
+        std::vector<std::string> engines;
 #ifdef AOBEST_BENCH_WITH_BULLET
-        {"peg-3d", "bullet",
-         [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-3d"), "bullet", threads); }},
-        {"peg-5d", "bullet",
-         [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-5d"), "bullet", threads); }},
+        engines.emplace_back("bullet");
 #endif
 #ifdef AOBEST_BENCH_WITH_SIMBODY
-        {"peg-3d", "simbody",
-         [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-3d"), "simbody", threads); }},
-        {"peg-5d", "simbody",
-         [](std::size_t threads) { return *scene_file_runner(shipped_scene("peg-5d"), "simbody", threads); }},
+        engines.emplace_back("simbody");
 #endif
-    };
+        for (const auto& engine : engines)
+            for (const std::string scene : paper_benchmarks)
+                list.push_back({scene, engine, [scene, engine](std::size_t threads) {
+                                    return *scene_file_runner(shipped_scene(scene), engine, threads);
+                                }});
+        return list;
+    }();
     return entries;
 }
 

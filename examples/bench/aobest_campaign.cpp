@@ -1,0 +1,360 @@
+// aobest-campaign: the paper's experiments (Sec. VI), one command each.
+//
+//   aobest-campaign fig4 | fig5   success rate and mean cost over planning time
+//                                 (one AO-B-EST campaign gives both)
+//   aobest-campaign fig6          failure rate against the number of particles
+//   aobest-campaign table1        EST against AO-B-EST, rolled out in the other engine,
+//                                 with Fisher's exact and Welch's t-tests
+//   aobest-campaign fig2          one Peg-3D plan with its particles at every knot
+//
+// Defaults are the paper's settings (hours); --quick runs the same campaign
+// small (a smoke test). Queries spread over the local cores; under mpirun,
+// over the ranks as well, and rank 0 writes the one JSON file.
+// docs/benchmarks.md shows the figures and the commands that made them.
+
+#include "campaign.hpp"
+#include "cli.hpp"
+#include "json_writer.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+namespace {
+
+using namespace aobest::bench;
+
+constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
+  CAMPAIGN              fig4 | fig5 | fig6 | table1 | fig2
+  --quick               the same campaign, small: minutes on one machine
+  --queries Q           queries (plans) per line of the figure (default: the paper's)
+  --time S              wall-clock budget per query in seconds (default: the paper's, or 420)
+  --iterations I        also stop a query after I expansions (default 0 = time only);
+                        with a large --time the results do not depend on the machine
+  --seed S              base seed (default 1); job j plans with derive(S, j)
+  --workers W           planning threads per rank (default: this machine's cores
+                        shared among the ranks on it)
+  --eval-backend NAME   table1: the engine the plans are rolled out in (default simbody when
+                        built, else bullet)
+  --out FILE            the JSON file rank 0 writes (default CAMPAIGN.json)
+  --help                this text
+)";
+
+/// A campaign's groups at full scale and at --quick scale.
+struct Scale {
+    bool quick = false;
+    std::size_t queries = 0;  ///< 0 = the campaign's own
+};
+
+std::string default_eval_backend() {
+#ifdef AOBEST_BENCH_WITH_SIMBODY
+    return "simbody";
+#else
+    return "bullet";
+#endif
+}
+
+CampaignSpec campaign_named(std::string name, double time_s) {
+    CampaignSpec c;
+    c.name = std::move(name);
+    c.time_s = time_s;
+    return c;
+}
+
+GroupSpec group_of(std::string scene, PlannerKind planner, std::size_t particles, std::size_t queries,
+                   std::vector<EvaluationSpec> evaluations = {}) {
+    GroupSpec g;
+    g.scene = std::move(scene);
+    g.planner = planner;
+    g.particles = particles;
+    g.queries = queries;
+    g.evaluations = std::move(evaluations);
+    return g;
+}
+
+CampaignSpec convergence_campaign(const Scale& scale) {
+    CampaignSpec c = campaign_named("convergence", scale.quick ? 3.0 : 420.0);
+    const std::size_t queries = scale.queries > 0 ? scale.queries : (scale.quick ? 2 : 100);
+    for (const std::string scene : paper_benchmarks) c.groups.push_back(group_of(scene, PlannerKind::ao_best, 10, queries));
+    return c;
+}
+
+CampaignSpec particles_campaign(const Scale& scale) {
+    CampaignSpec c = campaign_named("particles", scale.quick ? 5.0 : 120.0);
+    const std::size_t plans = scale.queries > 0 ? scale.queries : (scale.quick ? 2 : 50);
+    const std::vector<EvaluationSpec> rollouts{{"bullet", scale.quick ? std::size_t{20} : std::size_t{100}}};
+    const std::vector<std::size_t> counts = scale.quick ? std::vector<std::size_t>{1, 4}
+                                                        : std::vector<std::size_t>{1, 2, 4, 6, 8, 10, 12, 14, 16};
+    for (const std::size_t n : counts)
+        c.groups.push_back(group_of("peg-3d", n == 1 ? PlannerKind::est : PlannerKind::best, n, plans, rollouts));
+    return c;
+}
+
+CampaignSpec table_campaign(const Scale& scale, const std::string& eval_backend) {
+    CampaignSpec c = campaign_named("table1", scale.quick ? 3.0 : 60.0);
+    const std::size_t plans = scale.queries > 0 ? scale.queries : (scale.quick ? 2 : 14);
+    // As on the robot: 5 trials per plan; also 100, and 100 in the planning engine.
+    std::vector<EvaluationSpec> rollouts{{eval_backend, 5}};
+    if (!scale.quick) rollouts.push_back({eval_backend, 100});
+    if (eval_backend != c.backend) rollouts.push_back({c.backend, scale.quick ? std::size_t{5} : std::size_t{100}});
+    for (const std::string scene : {"peg-5d", "rail-3d", "puzzle-5d"})
+        for (const PlannerKind planner : {PlannerKind::est, PlannerKind::ao_best})
+            c.groups.push_back(group_of(scene, planner, 10, plans, rollouts));
+    return c;
+}
+
+/// Successes pooled over a group's solved plans, and the per-plan rates.
+struct GroupEvaluation {
+    SuccessCount pooled;
+    std::vector<double> per_plan;
+};
+
+GroupEvaluation evaluation_of(const std::vector<JobResult>& results, std::size_t group, std::size_t e) {
+    GroupEvaluation out;
+    for (const auto& r : results) {
+        if (r.group != group || !r.record.solved) continue;
+        const SuccessCount& s = r.evaluations.at(e);
+        out.pooled.successes += s.successes;
+        out.pooled.trials += s.trials;
+        out.per_plan.push_back(static_cast<double>(s.successes) / static_cast<double>(s.trials));
+    }
+    return out;
+}
+
+double rate(const SuccessCount& s) {
+    return s.trials == 0 ? std::numeric_limits<double>::quiet_NaN()
+                         : static_cast<double>(s.successes) / static_cast<double>(s.trials);
+}
+
+std::vector<QueryRecord> records_of(const std::vector<JobResult>& results, std::size_t group) {
+    std::vector<QueryRecord> out;
+    for (const auto& r : results)
+        if (r.group == group) out.push_back(r.record);
+    return out;
+}
+
+/// Table I: for each scene and evaluation, EST (group g) against AO-B-EST (g + 1).
+struct PlannerTest {
+    std::size_t est_group = 0;
+    std::size_t evaluation = 0;
+    GroupEvaluation est, ao_best;
+    double fisher_p = std::numeric_limits<double>::quiet_NaN();
+    std::optional<WelchResult> welch;
+};
+
+std::vector<PlannerTest> planner_tests(const CampaignSpec& c, const std::vector<JobResult>& results) {
+    std::vector<PlannerTest> tests;
+    for (std::size_t g = 0; g + 1 < c.groups.size(); g += 2)
+        for (std::size_t e = 0; e < c.groups[g].evaluations.size(); ++e) {
+            PlannerTest t;
+            t.est_group = g;
+            t.evaluation = e;
+            t.est = evaluation_of(results, g, e);
+            t.ao_best = evaluation_of(results, g + 1, e);
+            t.fisher_p = fisher_exact_two_sided(t.ao_best.pooled, t.est.pooled);
+            if (t.est.per_plan.size() >= 2 && t.ao_best.per_plan.size() >= 2)
+                t.welch = welch_t_test(t.ao_best.per_plan, t.est.per_plan);
+            tests.push_back(std::move(t));
+        }
+    return tests;
+}
+
+void write_campaign_json(const std::string& path, const CampaignSpec& c, const Scale& scale, const Cluster& cluster,
+                         std::size_t workers, const std::vector<JobResult>& results) {
+    std::ofstream file(path);
+    if (!file) throw UsageError("--out: cannot write '" + path + "'");
+    JsonWriter json(file);
+    json.begin_object();
+    json.field("campaign", c.name).field("quick", scale.quick).field("backend", c.backend);
+    json.field("time_budget_s", c.time_s).field("iterations", c.iterations);
+    json.field("seed", static_cast<std::size_t>(c.seed));
+    json.field("ranks", cluster.size()).field("workers_per_rank", workers);
+    json.field("hardware_threads", static_cast<std::size_t>(std::thread::hardware_concurrency()));
+    json.key("groups").begin_array();
+    for (std::size_t g = 0; g < c.groups.size(); ++g) {
+        const GroupSpec& group = c.groups[g];
+        json.begin_object();
+        json.field("scene", group.scene).field("planner", to_string(group.planner));
+        json.field("particles", group.planning_particles());
+        json.key("evaluations").begin_array();
+        for (const auto& e : group.evaluations) json.value(e.name());
+        json.end_array();
+        json.key("queries").begin_array();
+        for (const auto& r : results) {
+            if (r.group != g) continue;
+            const QueryRecord& q = r.record;
+            json.begin_object();
+            json.field("seed", static_cast<std::size_t>(q.seed)).field("solved", q.solved);
+            json.field("time_to_first_s", q.time_to_first_s).field("cost", q.cost);
+            json.key("cost_history").begin_array();
+            for (const auto& [t, cost] : q.cost_history) json.begin_array().value(t).value(cost).end_array();
+            json.end_array();
+            json.field("iterations", q.iterations).field("nodes", q.nodes);
+            json.field("plan_duration_s", q.plan_duration_s).field("segments", q.controls.size());
+            json.key("successes").begin_array();
+            for (const auto& s : r.evaluations) json.value(s.successes);
+            json.end_array();
+            json.key("trials").begin_array();
+            for (const auto& s : r.evaluations) json.value(s.trials);
+            json.end_array();
+            json.end_object();
+        }
+        json.end_array();
+        const Summary s = summarize(records_of(results, g));
+        json.key("summary").begin_object();
+        json.field("queries", s.queries).field("solve_rate", s.solve_rate);
+        json.field("median_time_to_first_s", s.median_time_to_first_s).field("median_cost", s.median_cost);
+        json.key("success_rate").begin_array();
+        for (std::size_t e = 0; e < group.evaluations.size(); ++e) json.value(rate(evaluation_of(results, g, e).pooled));
+        json.end_array();
+        json.end_object();
+        json.end_object();
+    }
+    json.end_array();
+    if (c.name == "table1") {
+        json.key("tests").begin_array();
+        for (const auto& t : planner_tests(c, results)) {
+            json.begin_object();
+            json.field("scene", c.groups[t.est_group].scene);
+            json.field("evaluation", c.groups[t.est_group].evaluations[t.evaluation].name());
+            json.field("est_success_rate", rate(t.est.pooled)).field("ao_best_success_rate", rate(t.ao_best.pooled));
+            json.field("est_trials", t.est.pooled.trials).field("ao_best_trials", t.ao_best.pooled.trials);
+            json.field("fisher_p", t.fisher_p);
+            json.field("welch_t", t.welch ? t.welch->t : std::numeric_limits<double>::quiet_NaN());
+            json.field("welch_df", t.welch ? t.welch->degrees_of_freedom : std::numeric_limits<double>::quiet_NaN());
+            json.field("welch_p", t.welch ? t.welch->p_value : std::numeric_limits<double>::quiet_NaN());
+            json.end_object();
+        }
+        json.end_array();
+    }
+    json.end_object();
+}
+
+void print_summary(const CampaignSpec& c, const std::vector<JobResult>& results) {
+    std::printf("campaign %s on %s: %.3g s per query%s\n", c.name.c_str(), c.backend.c_str(), c.time_s,
+                c.iterations > 0 ? (" or " + std::to_string(c.iterations) + " expansions").c_str() : "");
+    for (std::size_t g = 0; g < c.groups.size(); ++g) {
+        const Summary s = summarize(records_of(results, g));
+        std::printf("  %-26s solved %3zu/%-3zu median first %7.2f s  median cost %.4f",
+                    c.groups[g].label().c_str(), static_cast<std::size_t>(std::lround(s.solve_rate * static_cast<double>(s.queries))),
+                    s.queries, s.median_time_to_first_s, s.median_cost);
+        for (std::size_t e = 0; e < c.groups[g].evaluations.size(); ++e) {
+            const GroupEvaluation ge = evaluation_of(results, g, e);
+            std::printf("  %s %.3f (%zu trials)", c.groups[g].evaluations[e].name().c_str(), rate(ge.pooled),
+                        ge.pooled.trials);
+        }
+        std::printf("\n");
+    }
+    if (c.name != "table1") return;
+    std::printf("  Table I: AO-B-EST against EST\n");
+    for (const auto& t : planner_tests(c, results))
+        std::printf("  %-10s %-12s EST %.3f  AO-B-EST %.3f  Fisher p %.3g  Welch p %s\n",
+                    c.groups[t.est_group].scene.c_str(), c.groups[t.est_group].evaluations[t.evaluation].name().c_str(),
+                    rate(t.est.pooled), rate(t.ao_best.pooled), t.fisher_p,
+                    t.welch ? std::to_string(t.welch->p_value).c_str() : "- (fewer than 2 plans)");
+}
+
+/// Fig. 2: one Peg-3D plan, and its planning belief at every knot.
+void write_trajectory(const std::string& path, double time_s, std::size_t iterations, std::uint64_t seed) {
+    const auto runner = find_scene("peg-3d", "bullet", 1);
+    if (!runner) throw UsageError("fig2: needs the Bullet backend (peg-3d on bullet)");
+    QueryOptions options;
+    options.planner = PlannerKind::ao_best;
+    options.particles = 10;
+    options.time_s = time_s;
+    options.iterations = iterations;
+    const std::uint64_t query_seed = aobest::Rng::derive_seed(seed, 0);
+    const QueryRecord record = runner->run(options, query_seed, {});
+    std::printf("fig2: peg-3d AO-B-EST N=10, %s after %.3g s, cost %.4f, %zu segments\n",
+                record.solved ? "solved" : "not solved", time_s, record.cost, record.controls.size());
+    if (!record.solved) throw UsageError("fig2: no plan within the budget; give more --time");
+    const auto beliefs = runner->knots(record.controls, options.particles, query_seed, false);
+    std::ofstream file(path);
+    if (!file) throw UsageError("--out: cannot write '" + path + "'");
+    JsonWriter json(file);
+    json.begin_object();
+    json.field("campaign", "trajectory").field("scene", "peg-3d").field("planner", "ao-best");
+    json.field("particles", options.particles).field("cost", record.cost);
+    json.key("knots").begin_array();
+    for (const auto& b : beliefs) {
+        json.begin_object();
+        json.field("time_s", b.time_s);
+        const auto& sp = b.set_point.pose;
+        json.key("set_point").begin_array().value(sp.position.x()).value(sp.position.z()).end_array();
+        json.key("particles").begin_array();
+        for (const auto& p : b.particles)
+            json.begin_array().value(p.pose.position.x()).value(p.pose.position.z()).value(p.alive).end_array();
+        json.end_array();
+        json.end_object();
+    }
+    json.end_array();
+    json.end_object();
+}
+
+int run(int argc, char** argv, const Cluster& cluster) {
+    if (argc < 2 || std::string(argv[1]) == "--help") {
+        if (cluster.root()) std::cout << usage;
+        return argc < 2 ? 2 : 0;
+    }
+    const std::string which = argv[1];
+    const Arguments args(argc - 1, argv + 1,
+                         {"--queries", "--time", "--iterations", "--seed", "--workers", "--eval-backend", "--out"},
+                         {"--quick"});
+    Scale scale;
+    scale.quick = args.has("--quick");
+    scale.queries = args.count("--queries", 0);
+    const std::string out = args.text("--out", which + ".json");
+    CampaignSpec campaign;
+    if (which == "fig4" || which == "fig5") {
+        campaign = convergence_campaign(scale);
+    } else if (which == "fig6") {
+        campaign = particles_campaign(scale);
+    } else if (which == "table1") {
+        campaign = table_campaign(scale, args.text("--eval-backend", default_eval_backend()));
+    } else if (which == "fig2") {
+        if (cluster.root())
+            write_trajectory(out, args.positive("--time", scale.quick ? 10.0 : 60.0), args.count("--iterations", 0),
+                             args.count("--seed", 1));
+        return 0;
+    } else {
+        throw UsageError("campaign '" + which + "' is not one of fig4, fig5, fig6, table1, fig2");
+    }
+    campaign.time_s = args.positive("--time", campaign.time_s);
+    campaign.iterations = args.count("--iterations", 0);
+    campaign.seed = args.count("--seed", 1);
+    const std::size_t workers = args.count("--workers", cluster.local_workers(), 1);
+    for (const auto& group : campaign.groups) {
+        if (!find_scene(group.scene, campaign.backend, 1))
+            throw UsageError(which + ": no scene '" + group.scene + "' on backend '" + campaign.backend + "'");
+        for (const auto& e : group.evaluations)
+            if (!find_scene(group.scene, e.backend, 1))
+                throw UsageError("--eval-backend: no scene '" + group.scene + "' on backend '" + e.backend + "'");
+    }
+
+    std::size_t done = 0;
+    const std::size_t total = jobs_of(campaign).size();
+    const auto report = [&](const GroupSpec& group, const JobResult& r) {
+        ++done;
+        std::fprintf(stderr, "[rank %zu] %zu done | %s query %zu: %s\n", cluster.rank(), done, group.label().c_str(),
+                     r.query, r.record.solved ? ("first after " + std::to_string(r.record.time_to_first_s) + " s").c_str()
+                                              : "not solved");
+    };
+    if (cluster.root())
+        std::fprintf(stderr, "%s: %zu queries over %zu rank(s) of %zu worker(s)\n", campaign.name.c_str(), total,
+                     cluster.size(), workers);
+    const std::vector<JobResult> results = run_campaign(campaign, cluster, workers, report);
+    if (!cluster.root()) return 0;
+    print_summary(campaign, results);
+    write_campaign_json(out, campaign, scale, cluster, workers, results);
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Cluster cluster(argc, argv);
+    const int code = guarded_main("aobest-campaign", [&] { return run(argc, argv, cluster); });
+    if (code != 0) cluster.abort(code);
+    return code;
+}

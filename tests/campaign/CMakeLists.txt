@@ -1,0 +1,45 @@
+# The quick campaigns, as CI runs them: under mpirun -np 2 when the campaign
+# runner was built with MPI, then every figure drawn from their JSON.
+get_target_property(campaign_definitions aobest-campaign COMPILE_DEFINITIONS)
+set(launch "")
+if("AOBEST_CAMPAIGN_WITH_MPI" IN_LIST campaign_definitions)
+    # --oversubscribe: two ranks even where hwloc sees a single core.
+    set(launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe)
+endif()
+# Open MPI refuses root unless told; CI machines run as root.
+set(mpi_environment OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+set(results "${CMAKE_CURRENT_BINARY_DIR}/results")
+file(MAKE_DIRECTORY "${results}")
+
+foreach(figure fig4 fig6 table1 fig2)
+    add_test(NAME campaign.quick_${figure}
+        COMMAND ${launch} $<TARGET_FILE:aobest-campaign> ${figure} --quick --out "${results}/${figure}.json")
+    set_tests_properties(campaign.quick_${figure} PROPERTIES
+        ENVIRONMENT "${mpi_environment}" PASS_REGULAR_EXPRESSION "wrote " FIXTURES_SETUP campaign_results)
+endforeach()
+
+add_test(NAME campaign.ranks_agree
+    COMMAND "${CMAKE_COMMAND}" "-DCAMPAIGN=$<TARGET_FILE:aobest-campaign>" "-DLAUNCH=${launch}"
+        "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ranks" -P "${CMAKE_CURRENT_SOURCE_DIR}/ranks_agree.cmake")
+set_tests_properties(campaign.ranks_agree PROPERTIES ENVIRONMENT "${mpi_environment}")
+
+add_test(NAME campaign.refuses_unknown_campaign COMMAND aobest-campaign fig9 --quick)
+set_tests_properties(campaign.refuses_unknown_campaign PROPERTIES
+    PASS_REGULAR_EXPRESSION "campaign 'fig9' is not one of fig4, fig5, fig6, table1, fig2")
+
+# The plots need Debian's python3 with python3-matplotlib.
+find_program(AOBEST_PLOT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(AOBEST_PLOT_PYTHON)
+    execute_process(COMMAND "${AOBEST_PLOT_PYTHON}" -c "import matplotlib" RESULT_VARIABLE no_matplotlib
+        OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(AOBEST_PLOT_PYTHON AND no_matplotlib EQUAL 0)
+    add_test(NAME campaign.plots
+        COMMAND "${AOBEST_PLOT_PYTHON}" "${PROJECT_SOURCE_DIR}/examples/plots/plot_campaign.py"
+            --out "${results}/figures" --scenes "${PROJECT_SOURCE_DIR}/examples/scenes"
+            "${results}/fig4.json" "${results}/fig6.json" "${results}/table1.json" "${results}/fig2.json")
+    set_tests_properties(campaign.plots PROPERTIES FIXTURES_REQUIRED campaign_results
+        PASS_REGULAR_EXPRESSION "drew fig4.png.*drew fig5.png.*drew fig6.png.*drew table1.png.*drew fig2.png.*drew scenes.png")
+else()
+    message(STATUS "aobest: no campaign.plots test (needs python3-matplotlib)")
+endif()
