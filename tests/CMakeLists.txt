@@ -49,7 +49,7 @@ aobest_add_test_executable(aobest-analytic-tests
 
 if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
-        backends/bullet/meshes.cpp)
+        backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
