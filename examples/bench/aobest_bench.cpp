@@ -10,7 +10,7 @@
 // from that, so a query can be rerun alone; `--threads` only changes speed.
 
 #include "cli.hpp"
-#include "json_writer.hpp"
+#include "record_json.hpp"
 #include "scenes.hpp"
 #include "terminal_progress.hpp"
 
@@ -74,15 +74,9 @@ void write_json(const std::string& path, const SceneRunner& runner, const std::s
     json.key("queries").begin_array();
     for (const auto& r : records) {
         json.begin_object();
-        json.field("seed", static_cast<std::size_t>(r.seed)).field("solved", r.solved);
-        json.field("time_to_first_s", r.time_to_first_s).field("cost", r.cost);
-        json.key("cost_history").begin_array();
-        for (const auto& [t, c] : r.cost_history) json.begin_array().value(t).value(c).end_array();
-        json.end_array();
+        write_query_fields(json, r);
         json.field("eval_success", r.eval_success);
         json.field("held_out_success", r.held_out_success).field("candidates", r.candidates);
-        json.field("iterations", r.iterations).field("nodes", r.nodes);
-        json.field("plan_duration_s", r.plan_duration_s).field("segments", r.controls.size());
         json.end_object();
     }
     json.end_array();

@@ -14,7 +14,7 @@
 
 #include "campaign.hpp"
 #include "cli.hpp"
-#include "json_writer.hpp"
+#include "record_json.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -182,15 +182,8 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
         json.key("queries").begin_array();
         for (const auto& r : results) {
             if (r.group != g) continue;
-            const QueryRecord& q = r.record;
             json.begin_object();
-            json.field("seed", static_cast<std::size_t>(q.seed)).field("solved", q.solved);
-            json.field("time_to_first_s", q.time_to_first_s).field("cost", q.cost);
-            json.key("cost_history").begin_array();
-            for (const auto& [t, cost] : q.cost_history) json.begin_array().value(t).value(cost).end_array();
-            json.end_array();
-            json.field("iterations", q.iterations).field("nodes", q.nodes);
-            json.field("plan_duration_s", q.plan_duration_s).field("segments", q.controls.size());
+            write_query_fields(json, r.record);
             json.key("successes").begin_array();
             for (const auto& s : r.evaluations) json.value(s.successes);
             json.end_array();
@@ -218,6 +211,8 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
             json.field("scene", c.groups[t.est_group].scene);
             json.field("evaluation", c.groups[t.est_group].evaluations[t.evaluation].name());
             json.field("est_success_rate", rate(t.est.pooled)).field("ao_best_success_rate", rate(t.ao_best.pooled));
+            json.field("queries", c.groups[t.est_group].queries);
+            json.field("est_plans", t.est.per_plan.size()).field("ao_best_plans", t.ao_best.per_plan.size());
             json.field("est_trials", t.est.pooled.trials).field("ao_best_trials", t.ao_best.pooled.trials);
             json.field("fisher_p", t.fisher_p);
             json.field("welch_t", t.welch ? t.welch->t : std::numeric_limits<double>::quiet_NaN());
@@ -248,9 +243,10 @@ void print_summary(const CampaignSpec& c, const std::vector<JobResult>& results)
     if (c.name != "table1") return;
     std::printf("  Table I: AO-B-EST against EST\n");
     for (const auto& t : planner_tests(c, results))
-        std::printf("  %-10s %-12s EST %.3f  AO-B-EST %.3f  Fisher p %.3g  Welch p %s\n",
+        std::printf("  %-10s %-12s EST %.3f (%zu plans)  AO-B-EST %.3f (%zu plans)  Fisher p %.3g  Welch p %s\n",
                     c.groups[t.est_group].scene.c_str(), c.groups[t.est_group].evaluations[t.evaluation].name().c_str(),
-                    rate(t.est.pooled), rate(t.ao_best.pooled), t.fisher_p,
+                    rate(t.est.pooled), t.est.per_plan.size(), rate(t.ao_best.pooled), t.ao_best.per_plan.size(),
+                    t.fisher_p,
                     t.welch ? std::to_string(t.welch->p_value).c_str() : "- (fewer than 2 plans)");
 }
 

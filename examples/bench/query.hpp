@@ -44,8 +44,9 @@ struct QueryOptions {
     PlannerKind planner = PlannerKind::best;
     std::size_t particles = 10;  ///< ignored by est (one nominal particle)
     double time_s = 10.0;        ///< wall-clock budget per query
-    /// expansions per query, whichever of the two comes first; 0 = time only.
-    /// With a large time, it makes a query's tree independent of the machine.
+    /// also stop after this many expansions, whichever of the two budgets ends
+    /// first; 0 = time only. With a large time the tree does not depend on the
+    /// machine's speed.
     std::size_t iterations = 0;
     std::size_t rollouts = 0;    ///< Monte-Carlo evaluation per plan; 0 = none
     bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart

@@ -68,23 +68,32 @@ def draw_convergence(data, out):
     ax.grid(alpha=0.3)
     save(fig, out, "fig4")
 
-    fig, ax = plt.subplots(figsize=(6, 3.6))
+    # (a) the paper's measure: the mean over the queries solved by t, which
+    # also moves when a newly solved query joins; (b) each query against its
+    # own first solution, which moves only when AO-x improves a plan.
+    fig, (ax, rel) = plt.subplots(1, 2, figsize=(11, 3.6), layout="constrained")
     for group in data["groups"]:
-        times, means = [], []
+        times, means, ratios = [], [], []
         for t in grid:
-            costs = [cost_at(q, t) for q in group["queries"]]
-            costs = [c for c in costs if math.isfinite(c)]
-            if costs:
+            solved = [q for q in group["queries"] if math.isfinite(cost_at(q, t))]
+            if solved:
                 times.append(t)
-                means.append(sum(costs) / len(costs))
+                means.append(sum(cost_at(q, t) for q in solved) / len(solved))
+                ratios.append(sum(cost_at(q, t) / q["cost_history"][0][1] for q in solved) / len(solved))
         if times:
             ax.plot(times, means, label=group["scene"])
+            rel.plot(times, ratios, label=group["scene"])
     ax.set_xlabel("planning time [s]")
     ax.set_ylabel("cost (spring work)")
     ax.set_xlim(0, budget)
     ax.set_title("Fig. 5 analog: mean cost of the solved queries, AO-B-EST (%s)" % setting(data), fontsize=9)
     ax.legend(fontsize=8, loc="upper right")
     ax.grid(alpha=0.3)
+    rel.set_xlabel("planning time [s]")
+    rel.set_ylabel("cost / the query's first cost")
+    rel.set_xlim(0, budget)
+    rel.set_title("each solved query against its first solution (mean)", fontsize=9)
+    rel.grid(alpha=0.3)
     save(fig, out, "fig5")
 
 
@@ -111,7 +120,11 @@ def draw_particles(data, out):
         print("  N = %2d: failure rate %.3f over %d plans (standard error %.3f)"
               % (group["particles"], mean, len(rates), errors[-1]))
     fig, ax = plt.subplots(figsize=(6, 3.6))
-    ax.errorbar(ns, means, yerr=errors, marker="o", capsize=3)
+    ax.errorbar(ns, means, yerr=errors, marker="o", capsize=3, label="measured")
+    # The two values the paper's text gives (Sec. VI-C): EST 31 %, N = 12 1 %.
+    ax.plot([1, 12], [0.31, 0.01], "x", color="red", ms=8, label="paper (text)")
+    ax.set_xticks(ns)
+    ax.legend(fontsize=8)
     if ns and ns[0] == 1:
         ax.annotate("standard EST", (ns[0], means[0]), textcoords="offset points", xytext=(8, 4), color="red",
                     fontsize=8)
@@ -137,9 +150,10 @@ def draw_table(data, out):
     rows = []
     for t in data["tests"]:
         rows.append([t["scene"], t["evaluation"], percent(t["est_success_rate"]), percent(t["ao_best_success_rate"]),
+                     "%d / %d of %d" % (t["est_plans"], t["ao_best_plans"], t["queries"]),
                      "%d / %d" % (t["est_trials"], t["ao_best_trials"]), number(t["fisher_p"]),
                      number(t["welch_p"])])
-    header = ["benchmark", "rollouts", "EST", "AO-B-EST", "trials", "Fisher p", "Welch p"]
+    header = ["benchmark", "rollouts", "EST", "AO-B-EST", "plans", "trials", "Fisher p", "Welch p"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for r in rows:
@@ -258,7 +272,7 @@ def draw_trajectory(data, out, scene_dir):
     ax.set_ylabel("z [mm]")
     ax.set_title("Fig. 2 analog: %s plan (%s, N = %d), the belief at every knot" %
                  (data["scene"], data["planner"], data["particles"]), fontsize=9)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     save(fig, out, "fig2")
 
 
