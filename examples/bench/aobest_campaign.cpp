@@ -261,8 +261,8 @@ void write_trajectory(const std::string& path, double time_s, std::size_t iterat
     options.iterations = iterations;
     const std::uint64_t query_seed = aobest::Rng::derive_seed(seed, 0);
     const QueryRecord record = runner->run(options, query_seed, {});
-    std::printf("fig2: peg-3d AO-B-EST N=10, %s after %.3g s, cost %.4f, %zu segments\n",
-                record.solved ? "solved" : "not solved", time_s, record.cost, record.controls.size());
+    std::printf("fig2: peg-3d AO-B-EST N=10, %s in %zu expansions, cost %.4f, %zu segments\n",
+                record.solved ? "solved" : "not solved", record.iterations, record.cost, record.controls.size());
     if (!record.solved) throw UsageError("fig2: no plan within the budget; give more --time");
     const auto beliefs = runner->knots(record.controls, options.particles, query_seed, false);
     std::ofstream file(path);
@@ -285,6 +285,7 @@ void write_trajectory(const std::string& path, double time_s, std::size_t iterat
     }
     json.end_array();
     json.end_object();
+    std::printf("wrote %s\n", path.c_str());
 }
 
 int run(int argc, char** argv, const Cluster& cluster) {
@@ -308,9 +309,11 @@ int run(int argc, char** argv, const Cluster& cluster) {
     } else if (which == "table1") {
         campaign = table_campaign(scale, args.text("--eval-backend", default_eval_backend()));
     } else if (which == "fig2") {
+        // Quick: an expansion budget with time to spare, so that a loaded
+        // machine (CI) still gets the same plan.
         if (cluster.root())
-            write_trajectory(out, args.positive("--time", scale.quick ? 10.0 : 60.0), args.count("--iterations", 0),
-                             args.count("--seed", 1));
+            write_trajectory(out, args.positive("--time", scale.quick ? 120.0 : 60.0),
+                             args.count("--iterations", scale.quick ? 3000 : 0), args.count("--seed", 1));
         return 0;
     } else {
         throw UsageError("campaign '" + which + "' is not one of fig4, fig5, fig6, table1, fig2");
