@@ -36,6 +36,8 @@ constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
                         shared among the ranks on it)
   --eval-backend NAME   table1: the engine the plans are rolled out in (default simbody when
                         built, else bullet)
+  --eval-rollouts LIST  table1: rollouts per plan in that engine, e.g. 5,100 (the default;
+                        --quick: 5); 100 more in the planning engine
   --out FILE            the JSON file rank 0 writes (default CAMPAIGN.json)
   --help                this text
 )";
@@ -90,12 +92,13 @@ CampaignSpec particles_campaign(const Scale& scale) {
     return c;
 }
 
-CampaignSpec table_campaign(const Scale& scale, const std::string& eval_backend) {
+CampaignSpec table_campaign(const Scale& scale, const std::string& eval_backend,
+                            const std::vector<std::size_t>& eval_rollouts) {
     CampaignSpec c = campaign_named("table1", scale.quick ? 3.0 : 60.0);
     const std::size_t plans = scale.queries > 0 ? scale.queries : (scale.quick ? 2 : 14);
-    // As on the robot: 5 trials per plan; also 100, and 100 in the planning engine.
-    std::vector<EvaluationSpec> rollouts{{eval_backend, 5}};
-    if (!scale.quick) rollouts.push_back({eval_backend, 100});
+    // As on the robot: 5 trials per plan, and also 100; then 100 in the planning engine.
+    std::vector<EvaluationSpec> rollouts;
+    for (const std::size_t n : eval_rollouts) rollouts.push_back({eval_backend, n});
     if (eval_backend != c.backend) rollouts.push_back({c.backend, scale.quick ? std::size_t{5} : std::size_t{100}});
     for (const std::string scene : {"peg-5d", "rail-3d", "puzzle-5d"})
         for (const PlannerKind planner : {PlannerKind::est, PlannerKind::ao_best})
@@ -151,7 +154,8 @@ std::vector<PlannerTest> planner_tests(const CampaignSpec& c, const std::vector<
             t.evaluation = e;
             t.est = evaluation_of(results, g, e);
             t.ao_best = evaluation_of(results, g + 1, e);
-            t.fisher_p = fisher_exact_two_sided(t.ao_best.pooled, t.est.pooled);
+            if (t.est.pooled.trials > 0 && t.ao_best.pooled.trials > 0)
+                t.fisher_p = fisher_exact_two_sided(t.ao_best.pooled, t.est.pooled);
             if (t.est.per_plan.size() >= 2 && t.ao_best.per_plan.size() >= 2)
                 t.welch = welch_t_test(t.ao_best.per_plan, t.est.per_plan);
             tests.push_back(std::move(t));
@@ -243,11 +247,10 @@ void print_summary(const CampaignSpec& c, const std::vector<JobResult>& results)
     if (c.name != "table1") return;
     std::printf("  Table I: AO-B-EST against EST\n");
     for (const auto& t : planner_tests(c, results))
-        std::printf("  %-10s %-12s EST %.3f (%zu plans)  AO-B-EST %.3f (%zu plans)  Fisher p %.3g  Welch p %s\n",
+        std::printf("  %-10s %-12s EST %.3f (%zu plans)  AO-B-EST %.3f (%zu plans)  Fisher p %.3g  Welch p %.3g\n",
                     c.groups[t.est_group].scene.c_str(), c.groups[t.est_group].evaluations[t.evaluation].name().c_str(),
                     rate(t.est.pooled), t.est.per_plan.size(), rate(t.ao_best.pooled), t.ao_best.per_plan.size(),
-                    t.fisher_p,
-                    t.welch ? std::to_string(t.welch->p_value).c_str() : "- (fewer than 2 plans)");
+                    t.fisher_p, t.welch ? t.welch->p_value : std::numeric_limits<double>::quiet_NaN());
 }
 
 /// Fig. 2: one Peg-3D plan, and its planning belief at every knot.
@@ -295,7 +298,8 @@ int run(int argc, char** argv, const Cluster& cluster) {
     }
     const std::string which = argv[1];
     const Arguments args(argc - 1, argv + 1,
-                         {"--queries", "--time", "--iterations", "--seed", "--workers", "--eval-backend", "--out"},
+                         {"--queries", "--time", "--iterations", "--seed", "--workers", "--eval-backend",
+                          "--eval-rollouts", "--out"},
                          {"--quick"});
     Scale scale;
     scale.quick = args.has("--quick");
@@ -307,7 +311,13 @@ int run(int argc, char** argv, const Cluster& cluster) {
     } else if (which == "fig6") {
         campaign = particles_campaign(scale);
     } else if (which == "table1") {
-        campaign = table_campaign(scale, args.text("--eval-backend", default_eval_backend()));
+        std::vector<std::size_t> eval_rollouts;
+        for (const double n : args.positive_list("--eval-rollouts")) {
+            if (n != std::floor(n)) throw UsageError("--eval-rollouts: value " + aobest::detail::describe(n) + " is not a whole number");
+            eval_rollouts.push_back(static_cast<std::size_t>(n));
+        }
+        if (eval_rollouts.empty()) eval_rollouts = scale.quick ? std::vector<std::size_t>{5} : std::vector<std::size_t>{5, 100};
+        campaign = table_campaign(scale, args.text("--eval-backend", default_eval_backend()), eval_rollouts);
     } else if (which == "fig2") {
         // Quick: an expansion budget with time to spare, so that a loaded
         // machine (CI) still gets the same plan.
