@@ -6,8 +6,10 @@ if("AOBEST_CAMPAIGN_WITH_MPI" IN_LIST campaign_definitions)
     # --oversubscribe: two ranks even where hwloc sees a single core.
     set(launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe)
 endif()
-# Open MPI refuses root unless told; CI machines run as root.
-set(mpi_environment OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+# Open MPI refuses root unless told (CI machines run as root), and its
+# cross-memory copies fail in containers that forbid ptrace.
+set(mpi_environment OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMPI_MCA_btl_vader_single_copy_mechanism=none)
 set(results "${CMAKE_CURRENT_BINARY_DIR}/results")
 file(MAKE_DIRECTORY "${results}")
 
