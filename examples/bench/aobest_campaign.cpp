@@ -16,9 +16,14 @@
 #include "cli.hpp"
 #include "record_json.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace {
 

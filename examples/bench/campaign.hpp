@@ -15,12 +15,11 @@
 
 #include <atomic>
 #include <exception>
-#include <cstdio>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace aobest::bench {
