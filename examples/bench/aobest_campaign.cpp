@@ -337,11 +337,12 @@ int run(int argc, char** argv, const Cluster& cluster) {
     campaign.iterations = args.count("--iterations", 0);
     campaign.seed = args.count("--seed", 1);
     const std::size_t workers = args.count("--workers", cluster.local_workers(), 1);
+    // Checked in the registry: no engine is built before the workers build theirs.
     for (const auto& group : campaign.groups) {
-        if (!find_scene(group.scene, campaign.backend, 1))
+        if (registered(group.scene, campaign.backend) == nullptr)
             throw UsageError(which + ": no scene '" + group.scene + "' on backend '" + campaign.backend + "'");
         for (const auto& e : group.evaluations)
-            if (!find_scene(group.scene, e.backend, 1))
+            if (registered(group.scene, e.backend) == nullptr)
                 throw UsageError("--eval-backend: no scene '" + group.scene + "' on backend '" + e.backend + "'");
     }
 

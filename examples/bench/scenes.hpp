@@ -122,10 +122,16 @@ inline constexpr std::array<const char*, 5> paper_benchmarks{"peg-3d", "peg-5d",
     return entries;
 }
 
+/// The registry's entry for a scene on a backend, or null.
+[[nodiscard]] inline const SceneEntry* registered(const std::string& scene, const std::string& backend) {
+    for (const auto& entry : scene_registry())
+        if (entry.scene == scene && entry.backend == backend) return &entry;
+    return nullptr;
+}
+
 [[nodiscard]] inline std::optional<SceneRunner> find_scene(const std::string& scene, const std::string& backend,
                                                            std::size_t threads) {
-    for (const auto& entry : scene_registry())
-        if (entry.scene == scene && entry.backend == backend) return entry.make(threads);
+    if (const SceneEntry* entry = registered(scene, backend)) return entry->make(threads);
     return std::nullopt;
 }
 
