@@ -32,25 +32,34 @@ using namespace aobest::bench;
 constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
   CAMPAIGN              fig4 | fig5 | fig6 | table1 | fig2
   --quick               the same campaign, small: minutes on one machine
-  --queries Q           queries (plans) per line of the figure (default: the paper's)
+  --queries Q           queries per line of the figure (default: the paper's); table1:
+                        solved queries (plans) per line, planning more queries until
+                        each line has them
+  --max-queries M       table1: at most M queries per line (default 4 Q; --quick: 2 Q)
   --time S              wall-clock budget per query in seconds (default: the paper's, or 420)
   --iterations I        also stop a query after I expansions (default 0 = time only);
                         with a large --time the results do not depend on the machine
-  --seed S              base seed (default 1); job j plans with derive(S, j)
+  --seed S              base seed (default 1); query q of line g plans with
+                        derive(derive(S, g), q)
   --workers W           planning threads per rank (default: this machine's cores
                         shared among the ranks on it)
   --eval-backend NAME   table1: the engine the plans are rolled out in (default simbody when
                         built, else bullet)
   --eval-rollouts LIST  table1: rollouts per plan in that engine, e.g. 5,100 (the default;
                         --quick: 5); 100 more in the planning engine
-  --out FILE            the JSON file rank 0 writes (default CAMPAIGN.json)
+  --out FILE            the JSON file rank 0 writes (default CAMPAIGN.json); each task
+                        is journaled to FILE.journal as it ends (FILE.rankK.journal
+                        under mpirun) and the journal is deleted once FILE is written
+  --resume              reuse the tasks the journal holds from a stopped run of the same
+                        campaign (same options, same number of ranks)
   --help                this text
 )";
 
 /// A campaign's groups at full scale and at --quick scale.
 struct Scale {
     bool quick = false;
-    std::size_t queries = 0;  ///< 0 = the campaign's own
+    std::size_t queries = 0;      ///< 0 = the campaign's own
+    std::size_t max_queries = 0;  ///< table1; 0 = 4 × its plans
 };
 
 std::string default_eval_backend() {
@@ -76,6 +85,13 @@ GroupSpec group_of(std::string scene, PlannerKind planner, std::size_t particles
     g.particles = particles;
     g.queries = queries;
     g.evaluations = std::move(evaluations);
+    return g;
+}
+
+/// A line that plans until `plans` queries are solved, within `max_queries`.
+GroupSpec planning_until(GroupSpec g, std::size_t plans, std::size_t max_queries) {
+    g.plans = plans;
+    g.max_queries = max_queries;
     return g;
 }
 
@@ -105,22 +121,26 @@ CampaignSpec table_campaign(const Scale& scale, const std::string& eval_backend,
     std::vector<EvaluationSpec> rollouts;
     for (const std::size_t n : eval_rollouts) rollouts.push_back({eval_backend, n});
     if (eval_backend != c.backend) rollouts.push_back({c.backend, scale.quick ? std::size_t{5} : std::size_t{100}});
+    const std::size_t max_queries = scale.max_queries > 0 ? scale.max_queries : (scale.quick ? 2 : 4) * plans;
+    if (max_queries < plans)
+        throw UsageError("--max-queries: value " + std::to_string(max_queries) + " is below the " +
+                         std::to_string(plans) + " plans asked for");
     for (const std::string scene : {"peg-5d", "rail-3d", "puzzle-5d"})
         for (const PlannerKind planner : {PlannerKind::est, PlannerKind::ao_best})
-            c.groups.push_back(group_of(scene, planner, 10, plans, rollouts));
+            c.groups.push_back(planning_until(group_of(scene, planner, 10, plans, rollouts), plans, max_queries));
     return c;
 }
 
-/// Successes pooled over a group's solved plans, and the per-plan rates.
+/// Successes pooled over a group's plans that were rolled out, and the per-plan rates.
 struct GroupEvaluation {
     SuccessCount pooled;
     std::vector<double> per_plan;
 };
 
-GroupEvaluation evaluation_of(const std::vector<JobResult>& results, std::size_t group, std::size_t e) {
+GroupEvaluation evaluation_of(const CampaignResults& results, std::size_t group, std::size_t e) {
     GroupEvaluation out;
-    for (const auto& r : results) {
-        if (r.group != group || !r.record.solved) continue;
+    for (const auto& r : results[group]) {
+        if (!r.selected) continue;
         const SuccessCount& s = r.evaluations.at(e);
         out.pooled.successes += s.successes;
         out.pooled.trials += s.trials;
@@ -134,10 +154,9 @@ double rate(const SuccessCount& s) {
                          : static_cast<double>(s.successes) / static_cast<double>(s.trials);
 }
 
-std::vector<QueryRecord> records_of(const std::vector<JobResult>& results, std::size_t group) {
+std::vector<QueryRecord> records_of(const CampaignResults& results, std::size_t group) {
     std::vector<QueryRecord> out;
-    for (const auto& r : results)
-        if (r.group == group) out.push_back(r.record);
+    for (const auto& r : results[group]) out.push_back(r.record);
     return out;
 }
 
@@ -150,7 +169,7 @@ struct PlannerTest {
     std::optional<WelchResult> welch;
 };
 
-std::vector<PlannerTest> planner_tests(const CampaignSpec& c, const std::vector<JobResult>& results) {
+std::vector<PlannerTest> planner_tests(const CampaignSpec& c, const CampaignResults& results) {
     std::vector<PlannerTest> tests;
     for (std::size_t g = 0; g + 1 < c.groups.size(); g += 2)
         for (std::size_t e = 0; e < c.groups[g].evaluations.size(); ++e) {
@@ -169,7 +188,7 @@ std::vector<PlannerTest> planner_tests(const CampaignSpec& c, const std::vector<
 }
 
 void write_campaign_json(const std::string& path, const CampaignSpec& c, const Scale& scale, const Cluster& cluster,
-                         std::size_t workers, const std::vector<JobResult>& results) {
+                         std::size_t workers, const CampaignResults& results) {
     std::ofstream file(path);
     if (!file) throw UsageError("--out: cannot write '" + path + "'");
     JsonWriter json(file);
@@ -189,10 +208,18 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
         for (const auto& e : group.evaluations) json.value(e.name());
         json.end_array();
         json.key("queries").begin_array();
-        for (const auto& r : results) {
-            if (r.group != g) continue;
+        for (const auto& r : results[g]) {
             json.begin_object();
             write_query_fields(json, r.record);
+            json.field("selected", r.selected);
+            // The plan itself, so that it can be replayed or rolled out again.
+            json.key("controls").begin_array();
+            for (const auto& u : r.record.controls) {
+                json.begin_array();
+                for (Eigen::Index k = 0; k < u.end_twist.size(); ++k) json.value(u.end_twist[k]);
+                json.value(u.duration_s).end_array();
+            }
+            json.end_array();
             json.key("successes").begin_array();
             for (const auto& s : r.evaluations) json.value(s.successes);
             json.end_array();
@@ -220,7 +247,7 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
             json.field("scene", c.groups[t.est_group].scene);
             json.field("evaluation", c.groups[t.est_group].evaluations[t.evaluation].name());
             json.field("est_success_rate", rate(t.est.pooled)).field("ao_best_success_rate", rate(t.ao_best.pooled));
-            json.field("queries", c.groups[t.est_group].queries);
+            json.field("est_queries", results[t.est_group].size()).field("ao_best_queries", results[t.est_group + 1].size());
             json.field("est_plans", t.est.per_plan.size()).field("ao_best_plans", t.ao_best.per_plan.size());
             json.field("est_trials", t.est.pooled.trials).field("ao_best_trials", t.ao_best.pooled.trials);
             json.field("fisher_p", t.fisher_p);
@@ -234,7 +261,7 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
     json.end_object();
 }
 
-void print_summary(const CampaignSpec& c, const std::vector<JobResult>& results) {
+void print_summary(const CampaignSpec& c, const CampaignResults& results) {
     std::printf("campaign %s on %s: %.3g s per query%s\n", c.name.c_str(), c.backend.c_str(), c.time_s,
                 c.iterations > 0 ? (" or " + std::to_string(c.iterations) + " expansions").c_str() : "");
     for (std::size_t g = 0; g < c.groups.size(); ++g) {
@@ -303,12 +330,13 @@ int run(int argc, char** argv, const Cluster& cluster) {
     }
     const std::string which = argv[1];
     const Arguments args(argc - 1, argv + 1,
-                         {"--queries", "--time", "--iterations", "--seed", "--workers", "--eval-backend",
-                          "--eval-rollouts", "--out"},
-                         {"--quick"});
+                         {"--queries", "--max-queries", "--time", "--iterations", "--seed", "--workers",
+                          "--eval-backend", "--eval-rollouts", "--out"},
+                         {"--quick", "--resume"});
     Scale scale;
     scale.quick = args.has("--quick");
     scale.queries = args.count("--queries", 0);
+    scale.max_queries = args.count("--max-queries", 0);
     const std::string out = args.text("--out", which + ".json");
     CampaignSpec campaign;
     if (which == "fig4" || which == "fig5") {
@@ -346,22 +374,35 @@ int run(int argc, char** argv, const Cluster& cluster) {
                 throw UsageError("--eval-backend: no scene '" + group.scene + "' on backend '" + e.backend + "'");
     }
 
+    Journal journal(out + (cluster.size() == 1 ? "" : ".rank" + std::to_string(cluster.rank())) + ".journal",
+                    describe(campaign, cluster.size()), args.has("--resume"));
+    if (journal.resumed() > 0)
+        std::fprintf(stderr, "[rank %zu] resuming %zu finished task(s) from %s\n", cluster.rank(), journal.resumed(),
+                     journal.path().c_str());
     std::size_t done = 0;
-    const std::size_t total = jobs_of(campaign).size();
-    const auto report = [&](const GroupSpec& group, const JobResult& r) {
-        ++done;
-        std::fprintf(stderr, "[rank %zu] %zu done | %s query %zu: %s\n", cluster.rank(), done, group.label().c_str(),
-                     r.query, r.record.solved ? ("first after " + std::to_string(r.record.time_to_first_s) + " s").c_str()
-                                              : "not solved");
+    const auto report = [&](const Task& task, const std::vector<double>& output) {
+        const GroupSpec& group = campaign.groups[task.group];
+        std::string what;
+        if (task.kind == Task::Kind::evaluate)
+            what = group.evaluations[task.evaluation].name() + " " + std::to_string(std::lround(output.at(0))) + "/" +
+                   std::to_string(std::lround(output.at(1)));
+        else if (const QueryRecord r = unpack_record(output, 0); r.solved)
+            what = "first after " + std::to_string(r.time_to_first_s) + " s";
+        else
+            what = "not solved";
+        std::fprintf(stderr, "[rank %zu] %zu done | %s query %zu: %s\n", cluster.rank(), ++done, group.label().c_str(),
+                     task.query, what.c_str());
     };
     if (cluster.root())
-        std::fprintf(stderr, "%s: %zu queries over %zu rank(s) of %zu worker(s)\n", campaign.name.c_str(), total,
-                     cluster.size(), workers);
-    const std::vector<JobResult> results = run_campaign(campaign, cluster, workers, report);
-    if (!cluster.root()) return 0;
-    print_summary(campaign, results);
-    write_campaign_json(out, campaign, scale, cluster, workers, results);
-    std::printf("wrote %s\n", out.c_str());
+        std::fprintf(stderr, "%s: %zu line(s) over %zu rank(s) of %zu worker(s)\n", campaign.name.c_str(),
+                     campaign.groups.size(), cluster.size(), workers);
+    const CampaignResults results = run_campaign(campaign, cluster, workers, journal, report);
+    if (cluster.root()) {
+        print_summary(campaign, results);
+        write_campaign_json(out, campaign, scale, cluster, workers, results);
+        std::printf("wrote %s\n", out.c_str());
+    }
+    journal.remove();
     return 0;
 }
 

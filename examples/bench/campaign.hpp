@@ -1,22 +1,32 @@
 #pragma once
-// The paper's experiments as campaigns: lists of planning jobs (one query
-// each: scene, planner, particles, budget, seed, and the rollouts that
-// evaluate its plan), run over local worker threads and MPI ranks.
+// The paper's experiments as campaigns: groups of planning queries (scene,
+// planner, particles, budget) whose plans are then rolled out, run over local
+// worker threads and MPI ranks.
 //
-// Job j plans with seed derive(base seed, j), so a job gives the same tree
-// whichever rank or thread runs it (under an iteration budget, the same
-// plan; under a wall-clock budget, as much as the machine allows).
+// A campaign runs in rounds. Each round plans queries; a group that asks for
+// `plans` solved queries gets more queries in the next round until it has
+// them (or has run `max_queries`). Then the first `plans` solved, by query
+// index, are rolled out, one task per plan and evaluation. Query q of group g
+// plans with seed derive(derive(S, g), q), so a query gives the same tree
+// whichever rank or thread runs it (under an iteration budget, the same plan;
+// under a wall-clock budget, as much as the machine allows). Every finished
+// task goes to the journal at once (journal.hpp), and --resume reuses it.
 
 #include "cli.hpp"
 #include "cluster.hpp"
+#include "journal.hpp"
 #include "query.hpp"
 #include "scenes.hpp"
 #include "statistics.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
+#include <functional>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -24,19 +34,21 @@
 
 namespace aobest::bench {
 
-/// Rollouts of a job's plan on one backend.
+/// Rollouts of a plan on one backend.
 struct EvaluationSpec {
     std::string backend;
     std::size_t rollouts = 0;
     [[nodiscard]] std::string name() const { return backend + "-" + std::to_string(rollouts); }
 };
 
-/// One line of a figure or table: every job of a group shares these settings.
+/// One line of a figure or table: every query of a group shares these settings.
 struct GroupSpec {
     std::string scene;
     PlannerKind planner = PlannerKind::best;
     std::size_t particles = 10;
-    std::size_t queries = 1;
+    std::size_t queries = 1;      ///< queries of the first round
+    std::size_t plans = 0;        ///< > 0: plan more queries until this many are solved
+    std::size_t max_queries = 0;  ///< with `plans`: at most this many queries in all
     std::vector<EvaluationSpec> evaluations;
     [[nodiscard]] std::size_t planning_particles() const {
         return planner == PlannerKind::est ? std::size_t{1} : particles;
@@ -55,158 +67,254 @@ struct CampaignSpec {
     std::vector<GroupSpec> groups;
 };
 
-struct JobResult {
-    std::size_t group = 0;
-    std::size_t query = 0;
+/// One line for the journal's header: a journal resumes only the campaign it
+/// was written by, on as many ranks.
+[[nodiscard]] inline std::string describe(const CampaignSpec& c, std::size_t ranks) {
+    std::ostringstream s;
+    s << "aobest-campaign journal 1: " << c.name << " on " << c.backend << ", " << c.time_s << " s, " << c.iterations
+      << " expansions, seed " << c.seed << ", " << ranks << " rank(s);";
+    for (const auto& g : c.groups) {
+        s << " [" << g.label() << " q" << g.queries << " p" << g.plans << " max" << g.max_queries;
+        for (const auto& e : g.evaluations) s << " " << e.name();
+        s << "]";
+    }
+    return s.str();
+}
+
+struct QueryResult {
     QueryRecord record;
-    std::vector<SuccessCount> evaluations;  ///< one per the group's EvaluationSpec
+    bool selected = false;                  ///< one of the group's plans that are rolled out
+    std::vector<SuccessCount> evaluations;  ///< per EvaluationSpec, when selected
 };
 
-/// The jobs of a campaign in a fixed order: group by group, query by query.
-struct JobIndex {
+/// Every query of every group, by group then query index.
+using CampaignResults = std::vector<std::vector<QueryResult>>;
+
+[[nodiscard]] inline std::uint64_t query_seed(const CampaignSpec& c, std::size_t group, std::size_t query) {
+    return Rng::derive_seed(Rng::derive_seed(c.seed, group), query);
+}
+
+/// A unit of work: plan query `query` of `group`, or roll its plan out for
+/// the group's evaluation `evaluation`.
+struct Task {
+    enum class Kind { plan, evaluate } kind = Kind::plan;
     std::size_t group = 0;
     std::size_t query = 0;
+    std::size_t evaluation = 0;
+    [[nodiscard]] std::string key() const {
+        const std::string gq = std::to_string(group) + " " + std::to_string(query);
+        return kind == Kind::plan ? "plan " + gq : "evaluate " + gq + " " + std::to_string(evaluation);
+    }
 };
-
-[[nodiscard]] inline std::vector<JobIndex> jobs_of(const CampaignSpec& campaign) {
-    std::vector<JobIndex> jobs;
-    for (std::size_t g = 0; g < campaign.groups.size(); ++g)
-        for (std::size_t q = 0; q < campaign.groups[g].queries; ++q) jobs.push_back({g, q});
-    return jobs;
-}
-
-[[nodiscard]] inline std::uint64_t job_seed(const CampaignSpec& campaign, std::size_t job) {
-    return Rng::derive_seed(campaign.seed, job);
-}
 
 // ---- results as flat arrays of doubles (every count is exact below 2^53) ----
 
-inline void pack(const JobResult& r, std::size_t job, std::vector<double>& out) {
-    const auto& q = r.record;
-    out.push_back(static_cast<double>(job));
-    out.push_back(q.solved ? 1.0 : 0.0);
-    out.push_back(q.time_to_first_s);
-    out.push_back(q.cost);
-    out.push_back(static_cast<double>(q.iterations));
-    out.push_back(static_cast<double>(q.nodes));
-    out.push_back(q.plan_duration_s);
+[[nodiscard]] inline std::vector<double> pack(const QueryRecord& q) {
+    std::vector<double> out{q.solved ? 1.0 : 0.0,
+                            q.time_to_first_s,
+                            q.cost,
+                            static_cast<double>(q.iterations),
+                            static_cast<double>(q.nodes),
+                            q.plan_duration_s,
+                            static_cast<double>(q.cost_history.size())};
+    for (const auto& [t, c] : q.cost_history) out.insert(out.end(), {t, c});
     out.push_back(static_cast<double>(q.controls.size()));
-    out.push_back(static_cast<double>(q.cost_history.size()));
-    for (const auto& [t, c] : q.cost_history) {
-        out.push_back(t);
-        out.push_back(c);
+    for (const auto& u : q.controls) {
+        out.insert(out.end(), u.end_twist.data(), u.end_twist.data() + u.end_twist.size());
+        out.push_back(u.duration_s);
     }
-    out.push_back(static_cast<double>(r.evaluations.size()));
-    for (const auto& e : r.evaluations) {
-        out.push_back(static_cast<double>(e.successes));
-        out.push_back(static_cast<double>(e.trials));
-    }
+    return out;
 }
 
-/// Reads back what pack() wrote, job after job, into `results[job]`.
-inline void unpack(const std::vector<double>& in, const CampaignSpec& campaign, const std::vector<JobIndex>& jobs,
-                   std::vector<JobResult>& results) {
+/// Reads back what pack() wrote.
+[[nodiscard]] inline QueryRecord unpack_record(const std::vector<double>& in, std::uint64_t seed) {
     std::size_t i = 0;
     const auto next = [&] { return in.at(i++); };
     const auto count = [&] { return static_cast<std::size_t>(next()); };
-    while (i < in.size()) {
-        const std::size_t job = count();
-        JobResult& r = results.at(job);
-        r.group = jobs.at(job).group;
-        r.query = jobs.at(job).query;
-        r.record.seed = job_seed(campaign, job);
-        r.record.solved = next() != 0.0;
-        r.record.time_to_first_s = next();
-        r.record.cost = next();
-        r.record.iterations = count();
-        r.record.nodes = count();
-        r.record.plan_duration_s = next();
-        r.record.controls.resize(count());
-        r.record.cost_history.resize(count());
-        for (auto& [t, c] : r.record.cost_history) {
-            t = next();
-            c = next();
-        }
-        r.evaluations.resize(count());
-        for (auto& e : r.evaluations) {
-            e.successes = count();
-            e.trials = count();
-        }
+    QueryRecord r;
+    r.seed = seed;
+    r.solved = next() != 0.0;
+    r.time_to_first_s = next();
+    r.cost = next();
+    r.iterations = count();
+    r.nodes = count();
+    r.plan_duration_s = next();
+    r.cost_history.resize(count());
+    for (auto& [t, c] : r.cost_history) {
+        t = next();
+        c = next();
     }
+    r.controls.resize(count());
+    for (auto& u : r.controls) {
+        for (Eigen::Index k = 0; k < u.end_twist.size(); ++k) u.end_twist[k] = next();
+        u.duration_s = next();
+    }
+    return r;
 }
 
-/// Runs this rank's share of the campaign (job j on rank j mod size) on
-/// `workers` threads, and returns every job's result on rank 0 (empty
-/// elsewhere). `report` is called after each job, from the worker thread.
+/// Each worker's runners, built on first use: no engine is shared between threads.
+class RunnerCache {
+public:
+    explicit RunnerCache(std::string campaign) : campaign_(std::move(campaign)) {}
+    SceneRunner& operator()(const std::string& scene, const std::string& backend) {
+        const auto key = std::pair{scene, backend};
+        if (auto it = runners_.find(key); it != runners_.end()) return it->second;
+        auto made = find_scene(scene, backend, 1);
+        if (!made) throw UsageError("campaign " + campaign_ + ": no scene '" + scene + "' on backend '" + backend + "'");
+        return runners_.emplace(key, std::move(*made)).first->second;
+    }
+
+private:
+    std::string campaign_;
+    std::map<std::pair<std::string, std::string>, SceneRunner> runners_;
+};
+
+[[nodiscard]] inline std::vector<double> execute(const CampaignSpec& c, const Task& task, RunnerCache& runners,
+                                                 const CampaignResults& results) {
+    const GroupSpec& group = c.groups[task.group];
+    const std::uint64_t seed = query_seed(c, task.group, task.query);
+    if (task.kind == Task::Kind::plan) {
+        QueryOptions options;
+        options.planner = group.planner;
+        options.particles = group.particles;
+        options.time_s = c.time_s;
+        options.iterations = c.iterations;
+        return pack(runners(group.scene, c.backend).run(options, seed, {}));
+    }
+    const EvaluationSpec& spec = group.evaluations[task.evaluation];
+    const EvaluationResult r =
+        runners(group.scene, spec.backend)
+            .evaluate(results[task.group][task.query].record.controls, spec.rollouts,
+                      Rng::derive_seed(seed, 0xE7A1 + task.evaluation));
+    return {static_cast<double>(r.successes), static_cast<double>(r.rollouts)};
+}
+
+/// The next round's planning: a group's first round, or, for a group short of
+/// its plans, as many more queries as its solve rate so far says it needs
+/// (twice as many as it ran while it has solved none), within max_queries.
+[[nodiscard]] inline std::vector<Task> planning_round(const CampaignSpec& c, const CampaignResults& results) {
+    std::vector<Task> tasks;
+    for (std::size_t g = 0; g < c.groups.size(); ++g) {
+        const GroupSpec& group = c.groups[g];
+        const std::size_t ran = results[g].size();
+        std::size_t more = 0;
+        if (ran == 0) {
+            more = group.queries;
+        } else if (group.plans > 0 && ran < group.max_queries) {
+            const auto solved = static_cast<std::size_t>(
+                std::count_if(results[g].begin(), results[g].end(), [](const auto& q) { return q.record.solved; }));
+            if (solved < group.plans)
+                more = solved == 0 ? 2 * ran
+                                   : static_cast<std::size_t>(std::ceil(static_cast<double>(group.plans - solved) *
+                                                                        static_cast<double>(ran) /
+                                                                        static_cast<double>(solved)));
+            more = std::min(more, group.max_queries - ran);
+        }
+        for (std::size_t q = ran; q < ran + more; ++q) tasks.push_back({Task::Kind::plan, g, q, 0});
+    }
+    return tasks;
+}
+
+/// Marks each group's plans to roll out (the first `plans` solved by query
+/// index; all solved without `plans`) and lists their evaluation tasks.
+[[nodiscard]] inline std::vector<Task> select_plans(const CampaignSpec& c, CampaignResults& results) {
+    std::vector<Task> tasks;
+    for (std::size_t g = 0; g < c.groups.size(); ++g) {
+        std::size_t chosen = 0;
+        for (std::size_t q = 0; q < results[g].size(); ++q) {
+            QueryResult& r = results[g][q];
+            if (!r.record.solved || (c.groups[g].plans > 0 && chosen == c.groups[g].plans)) continue;
+            r.selected = true;
+            ++chosen;
+            r.evaluations.resize(c.groups[g].evaluations.size());
+            for (std::size_t e = 0; e < r.evaluations.size(); ++e) tasks.push_back({Task::Kind::evaluate, g, q, e});
+        }
+    }
+    return tasks;
+}
+
+/// Runs this rank's share of `tasks` (task k on rank k mod size) on `workers`
+/// threads, taking from the journal what an earlier run finished, and returns
+/// every task's result on every rank, in task order. `report` is called
+/// after each task run here, from the worker thread.
 template <class Report>
-[[nodiscard]] std::vector<JobResult> run_campaign(const CampaignSpec& campaign, const Cluster& cluster,
-                                                  std::size_t workers, Report report) {
-    const std::vector<JobIndex> jobs = jobs_of(campaign);
+[[nodiscard]] std::vector<std::vector<double>> run_round(const CampaignSpec& c, const std::vector<Task>& tasks,
+                                                         const CampaignResults& results, const Cluster& cluster,
+                                                         std::size_t workers, Journal& journal, Report& report) {
     std::vector<std::size_t> mine;
-    for (std::size_t j = cluster.rank(); j < jobs.size(); j += cluster.size()) mine.push_back(j);
+    for (std::size_t k = cluster.rank(); k < tasks.size(); k += cluster.size()) mine.push_back(k);
+    std::vector<std::vector<double>> outputs(tasks.size());
+    std::vector<std::size_t> to_run;
+    for (const std::size_t k : mine) {
+        if (auto found = journal.find(tasks[k].key())) outputs[k] = std::move(*found);
+        else to_run.push_back(k);
+    }
 
     std::atomic<std::size_t> next{0};
-    std::mutex done_mutex;
-    std::vector<double> packed;
-    const auto work = [&] {
-        // Each worker builds its own runners: no engine is shared between threads.
-        std::map<std::pair<std::string, std::string>, SceneRunner> runners;
-        const auto runner_for = [&](const std::string& scene, const std::string& backend) -> SceneRunner& {
-            const auto key = std::pair{scene, backend};
-            if (auto it = runners.find(key); it != runners.end()) return it->second;
-            auto made = find_scene(scene, backend, 1);
-            if (!made) throw UsageError("campaign " + campaign.name + ": no scene '" + scene + "' on backend '" + backend + "'");
-            return runners.emplace(key, std::move(*made)).first->second;
-        };
-        for (std::size_t k = next++; k < mine.size(); k = next++) {
-            const std::size_t job = mine[k];
-            const GroupSpec& group = campaign.groups[jobs[job].group];
-            QueryOptions options;
-            options.planner = group.planner;
-            options.particles = group.particles;
-            options.time_s = campaign.time_s;
-            options.iterations = campaign.iterations;
-            options.rollouts = 0;
-            const std::uint64_t seed = job_seed(campaign, job);
-            JobResult result;
-            result.group = jobs[job].group;
-            result.query = jobs[job].query;
-            result.record = runner_for(group.scene, campaign.backend).run(options, seed, {});
-            for (std::size_t e = 0; e < group.evaluations.size() && result.record.solved; ++e) {
-                const EvaluationSpec& spec = group.evaluations[e];
-                const EvaluationResult rollouts =
-                    runner_for(group.scene, spec.backend)
-                        .evaluate(result.record.controls, spec.rollouts, Rng::derive_seed(seed, 0xE7A1 + e));
-                result.evaluations.push_back({rollouts.successes, rollouts.rollouts});
-            }
-            const std::lock_guard lock(done_mutex);
-            pack(result, job, packed);
-            report(group, result);
-        }
-    };
-    // A worker's error stops the others after their current job and is
-    // rethrown here.
+    std::mutex report_mutex;
     std::exception_ptr failure;
-    const auto guarded = [&] {
+    // A worker's error stops the others after their current task and is
+    // rethrown here.
+    const auto work = [&] {
         try {
-            work();
+            RunnerCache runners(c.name);
+            for (std::size_t i = next++; i < to_run.size(); i = next++) {
+                const std::size_t k = to_run[i];
+                outputs[k] = execute(c, tasks[k], runners, results);
+                journal.append(tasks[k].key(), outputs[k]);
+                const std::lock_guard lock(report_mutex);
+                report(tasks[k], outputs[k]);
+            }
         } catch (...) {
-            const std::lock_guard lock(done_mutex);
+            const std::lock_guard lock(report_mutex);
             if (!failure) failure = std::current_exception();
-            next = mine.size();
+            next = to_run.size();
         }
     };
     std::vector<std::thread> threads;
-    for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(guarded);
-    guarded();
+    for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work);
+    work();
     for (auto& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
 
-    std::vector<JobResult> results;
-    const auto gathered = cluster.gather(packed);
-    if (!cluster.root()) return results;
-    results.resize(jobs.size());
-    for (const auto& part : gathered) unpack(part, campaign, jobs, results);
+    // Exchange: [task index, length, values...] per task of this rank.
+    std::vector<double> packed;
+    for (const std::size_t k : mine) {
+        packed.insert(packed.end(), {static_cast<double>(k), static_cast<double>(outputs[k].size())});
+        packed.insert(packed.end(), outputs[k].begin(), outputs[k].end());
+    }
+    const std::vector<double> all = cluster.all_gather(packed);
+    for (std::size_t i = 0; i < all.size();) {
+        const auto k = static_cast<std::size_t>(all.at(i));
+        const auto n = static_cast<std::size_t>(all.at(i + 1));
+        outputs.at(k).assign(all.begin() + static_cast<std::ptrdiff_t>(i + 2),
+                             all.begin() + static_cast<std::ptrdiff_t>(i + 2 + n));
+        i += 2 + n;
+    }
+    return outputs;
+}
+
+/// Runs the campaign to its end on every rank and returns every result on
+/// every rank. `report(task, output)` is called after each task run here.
+template <class Report>
+[[nodiscard]] CampaignResults run_campaign(const CampaignSpec& c, const Cluster& cluster, std::size_t workers,
+                                           Journal& journal, Report report) {
+    CampaignResults results(c.groups.size());
+    for (auto tasks = planning_round(c, results); !tasks.empty(); tasks = planning_round(c, results)) {
+        const auto outputs = run_round(c, tasks, results, cluster, workers, journal, report);
+        for (std::size_t k = 0; k < tasks.size(); ++k) {
+            auto& group = results[tasks[k].group];
+            group.resize(std::max(group.size(), tasks[k].query + 1));
+            group[tasks[k].query].record = unpack_record(outputs[k], query_seed(c, tasks[k].group, tasks[k].query));
+        }
+    }
+    const std::vector<Task> rollouts = select_plans(c, results);
+    const auto outputs = run_round(c, rollouts, results, cluster, workers, journal, report);
+    for (std::size_t k = 0; k < rollouts.size(); ++k) {
+        SuccessCount& s = results[rollouts[k].group][rollouts[k].query].evaluations[rollouts[k].evaluation];
+        s.successes = static_cast<std::size_t>(outputs[k].at(0));
+        s.trials = static_cast<std::size_t>(outputs[k].at(1));
+    }
     return results;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The processes a campaign runs on. Built with MPI (AOBEST_CAMPAIGN_WITH_MPI)
-// and started under mpirun, every rank takes its share of the jobs and rank 0
-// gathers the results; otherwise, or under a plain start, it is one process.
+// and started under mpirun, every rank takes its share of the tasks and all of
+// them learn every result; otherwise, or under a plain start, it is one process.
 // Results travel as flat arrays of doubles (campaign.hpp packs them).
 
 #include <algorithm>
@@ -51,12 +51,13 @@ public:
         return std::max<std::size_t>(1, cores / static_cast<std::size_t>(local_size_));
     }
 
-    /// Rank 0 receives every rank's array, in rank order; the others get nothing.
-    [[nodiscard]] std::vector<std::vector<double>> gather(const std::vector<double>& mine) const {
+    /// Every rank's array, concatenated in rank order, on every rank: after
+    /// it all ranks know the same results and choose the same next tasks.
+    [[nodiscard]] std::vector<double> all_gather(const std::vector<double>& mine) const {
 #ifdef AOBEST_CAMPAIGN_WITH_MPI
-        int count = static_cast<int>(mine.size());
-        std::vector<int> counts(root() ? size() : 0);
-        MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+        const int count = static_cast<int>(mine.size());
+        std::vector<int> counts(size());
+        MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
         std::vector<int> offsets(counts.size());
         int total = 0;
         for (std::size_t r = 0; r < counts.size(); ++r) {
@@ -64,18 +65,15 @@ public:
             total += counts[r];
         }
         std::vector<double> all(static_cast<std::size_t>(total));
-        MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
-                    MPI_COMM_WORLD);
-        std::vector<std::vector<double>> out;
-        for (std::size_t r = 0; r < counts.size(); ++r)
-            out.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
-        return out;
+        MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                       MPI_COMM_WORLD);
+        return all;
 #else
-        return {mine};
+        return mine;
 #endif
     }
 
-    /// Ends every rank after an error on one, so none waits in gather().
+    /// Ends every rank after an error on one, so none waits in all_gather().
     void abort(int code) const {
 #ifdef AOBEST_CAMPAIGN_WITH_MPI
         if (size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);

@@ -150,7 +150,7 @@ def draw_table(data, out):
     rows = []
     for t in data["tests"]:
         rows.append([t["scene"], t["evaluation"], percent(t["est_success_rate"]), percent(t["ao_best_success_rate"]),
-                     "%d / %d of %d" % (t["est_plans"], t["ao_best_plans"], t["queries"]),
+                     "%d of %d / %d of %d" % (t["est_plans"], t["est_queries"], t["ao_best_plans"], t["ao_best_queries"]),
                      "%d / %d" % (t["est_trials"], t["ao_best_trials"]), number(t["fisher_p"]),
                      number(t["welch_p"])])
     header = ["benchmark", "rollouts", "EST", "AO-B-EST", "plans", "trials", "Fisher p", "Welch p"]

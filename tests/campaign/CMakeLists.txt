@@ -25,6 +25,14 @@ add_test(NAME campaign.ranks_agree
         "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ranks" -P "${CMAKE_CURRENT_SOURCE_DIR}/ranks_agree.cmake")
 set_tests_properties(campaign.ranks_agree PROPERTIES ENVIRONMENT "${mpi_environment}")
 
+add_test(NAME campaign.resume_agrees
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/resume_agrees.sh" $<TARGET_FILE:aobest-campaign>
+        "${CMAKE_CURRENT_BINARY_DIR}/resume" "${CMAKE_COMMAND}" "${CMAKE_CURRENT_SOURCE_DIR}/same_results.cmake")
+
+add_test(NAME campaign.refuses_foreign_journal
+    COMMAND "${CMAKE_COMMAND}" "-DCAMPAIGN=$<TARGET_FILE:aobest-campaign>"
+        "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/foreign" -P "${CMAKE_CURRENT_SOURCE_DIR}/refuses_foreign_journal.cmake")
+
 add_test(NAME campaign.refuses_unknown_campaign COMMAND aobest-campaign fig9 --quick)
 set_tests_properties(campaign.refuses_unknown_campaign PROPERTIES
     PASS_REGULAR_EXPRESSION "campaign 'fig9' is not one of fig4, fig5, fig6, table1, fig2")
