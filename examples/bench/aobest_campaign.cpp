@@ -247,7 +247,8 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
             json.field("scene", c.groups[t.est_group].scene);
             json.field("evaluation", c.groups[t.est_group].evaluations[t.evaluation].name());
             json.field("est_success_rate", rate(t.est.pooled)).field("ao_best_success_rate", rate(t.ao_best.pooled));
-            json.field("est_queries", results[t.est_group].size()).field("ao_best_queries", results[t.est_group + 1].size());
+            json.field("est_queries", results[t.est_group].size());
+            json.field("ao_best_queries", results[t.est_group + 1].size());
             json.field("est_plans", t.est.per_plan.size()).field("ao_best_plans", t.ao_best.per_plan.size());
             json.field("est_trials", t.est.pooled.trials).field("ao_best_trials", t.ao_best.pooled.trials);
             json.field("fisher_p", t.fisher_p);

@@ -160,7 +160,8 @@ public:
         const auto key = std::pair{scene, backend};
         if (auto it = runners_.find(key); it != runners_.end()) return it->second;
         auto made = find_scene(scene, backend, 1);
-        if (!made) throw UsageError("campaign " + campaign_ + ": no scene '" + scene + "' on backend '" + backend + "'");
+        if (!made)
+            throw UsageError("campaign " + campaign_ + ": no scene '" + scene + "' on backend '" + backend + "'");
         return runners_.emplace(key, std::move(*made)).first->second;
     }
 

@@ -88,7 +88,8 @@ private:
         }
     }
 
-    [[nodiscard]] std::vector<double> numbers(std::string_view text, std::size_t number, const std::string& line) const {
+    [[nodiscard]] std::vector<double> numbers(std::string_view text, std::size_t number,
+                                              const std::string& line) const {
         std::vector<double> out;
         const char* p = text.data();
         const char* const end = text.data() + text.size();
