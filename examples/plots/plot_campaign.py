@@ -161,7 +161,9 @@ def draw_table(data, out):
     fig, ax = plt.subplots(figsize=(8, 0.4 + 0.3 * (len(rows) + 1)))
     ax.axis("off")
     if rows:
-        table = ax.table(cellText=rows, colLabels=header, loc="center")
+        # The plans column ("14 of 14 / 14 of 49") needs twice a number's width.
+        table = ax.table(cellText=rows, colLabels=header, loc="center",
+                         colWidths=[0.12, 0.14, 0.09, 0.09, 0.2, 0.13, 0.12, 0.12])
         table.auto_set_font_size(False)
         table.set_fontsize(8)
     ax.set_title("Table I analog: success rates of EST and AO-B-EST (N = 10), %g s per plan" % data["time_budget_s"],
