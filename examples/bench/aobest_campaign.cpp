@@ -49,9 +49,11 @@ constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
                         --quick: 5); 100 more in the planning engine
   --out FILE            the JSON file rank 0 writes (default CAMPAIGN.json); each task
                         is journaled to FILE.journal as it ends (FILE.rankK.journal
-                        under mpirun) and the journal is deleted once FILE is written
-  --resume              reuse the tasks the journal holds from a stopped run of the same
-                        campaign (same options, same number of ranks)
+                        under mpirun)
+  --resume              reuse the tasks the journal holds from an earlier run of the same
+                        campaign (same options and number of ranks, but --queries and
+                        --max-queries may grow): a stopped run carries on, a finished
+                        one is extended
   --help                this text
 )";
 
@@ -403,7 +405,6 @@ int run(int argc, char** argv, const Cluster& cluster) {
         write_campaign_json(out, campaign, scale, cluster, workers, results);
         std::printf("wrote %s\n", out.c_str());
     }
-    journal.remove();
     return 0;
 }
 

@@ -67,14 +67,16 @@ struct CampaignSpec {
     std::vector<GroupSpec> groups;
 };
 
-/// One line for the journal's header: a journal resumes only the campaign it
-/// was written by, on as many ranks.
+/// One line for the journal's header: everything a task's result depends on.
+/// A journal resumes only a campaign that agrees on it, on as many ranks; the
+/// number of queries or plans per line may differ, so that a finished
+/// campaign can be extended with more.
 [[nodiscard]] inline std::string describe(const CampaignSpec& c, std::size_t ranks) {
     std::ostringstream s;
     s << "aobest-campaign journal 1: " << c.name << " on " << c.backend << ", " << c.time_s << " s, " << c.iterations
       << " expansions, seed " << c.seed << ", " << ranks << " rank(s);";
     for (const auto& g : c.groups) {
-        s << " [" << g.label() << " q" << g.queries << " p" << g.plans << " max" << g.max_queries;
+        s << " [" << g.label();
         for (const auto& e : g.evaluations) s << " " << e.name();
         s << "]";
     }

@@ -1,7 +1,8 @@
 #pragma once
 // A campaign's journal: every finished task (a query planned, a plan rolled
 // out) is appended as one line the moment it ends, so that a campaign killed
-// after hours resumes (--resume) where it stopped instead of starting over.
+// after hours resumes (--resume) where it stopped instead of starting over,
+// and a finished one can be extended (more queries or plans per line).
 //
 // The first line describes the campaign; a journal of another campaign is
 // refused, never mixed in. Each further line is a task's key, a tab, and its
@@ -11,7 +12,6 @@
 #include "cli.hpp"
 
 #include <charconv>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -59,12 +59,6 @@ public:
         line.back() = '\n';
         const std::lock_guard lock(mutex_);
         file_ << line << std::flush;
-    }
-
-    /// Deletes the file once the campaign's results are written.
-    void remove() {
-        file_.close();
-        std::remove(path_.c_str());
     }
 
 private:

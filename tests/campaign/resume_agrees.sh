@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # A campaign killed (SIGKILL) once its journal holds a finished task, then
-# resumed with --resume, ends with the results of an uninterrupted run: the
-# quick Fig. 6 campaign under an expansion budget, which fixes its plans.
+# resumed with --resume, ends with the results of an uninterrupted run; and a
+# finished campaign of one query per line, extended to two with --resume,
+# ends with those of a run of two. The quick Fig. 6 campaign under an
+# expansion budget, which fixes its plans.
 #   resume_agrees.sh CAMPAIGN WORK_DIR CMAKE SAME_RESULTS_SCRIPT
 set -euo pipefail
 campaign="$1" work="$2" cmake="$3" compare="$4"
@@ -22,5 +24,9 @@ wait "$run" 2> /dev/null || true
 
 "$campaign" "${arguments[@]}" --out resumed.json --resume > /dev/null 2> resume.log
 grep -E "resuming [1-9][0-9]* finished task" resume.log || { echo "nothing was resumed:"; cat resume.log; exit 1; }
-[ ! -e resumed.json.journal ] || { echo "the journal outlived the results"; exit 1; }
 "$cmake" -DONE=whole.json -DTWO=resumed.json "-DAS_RUN=the killed and resumed run" -P "$compare"
+
+"$campaign" "${arguments[@]}" --queries 1 --out extended.json > /dev/null 2>&1
+"$campaign" "${arguments[@]}" --out extended.json --resume > /dev/null 2> extend.log
+grep -E "resuming 4 finished task" extend.log || { echo "the one-query run was not reused:"; cat extend.log; exit 1; }
+"$cmake" -DONE=whole.json -DTWO=extended.json "-DAS_RUN=the run extended from one query per line" -P "$compare"
