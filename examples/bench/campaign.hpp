@@ -236,14 +236,16 @@ private:
     return tasks;
 }
 
-/// Runs this rank's share of `tasks` (task k on rank k mod size) on `workers`
-/// threads, taking from the journal what an earlier run finished, and returns
-/// every task's result on every rank, in task order. `report` is called
-/// after each task run here, from the worker thread.
+/// Runs this rank's share of `tasks` (task k on rank k mod size), one thread
+/// per worker, each with its own engines, taking from the journal what an
+/// earlier run finished, and returns every task's result on every rank, in
+/// task order. `report` is called after each task run here, from the worker
+/// thread.
 template <class Report>
 [[nodiscard]] std::vector<std::vector<double>> run_round(const CampaignSpec& c, const std::vector<Task>& tasks,
                                                          const CampaignResults& results, const Cluster& cluster,
-                                                         std::size_t workers, Journal& journal, Report& report) {
+                                                         std::vector<RunnerCache>& workers, Journal& journal,
+                                                         Report& report) {
     std::vector<std::size_t> mine;
     for (std::size_t k = cluster.rank(); k < tasks.size(); k += cluster.size()) mine.push_back(k);
     std::vector<std::vector<double>> outputs(tasks.size());
@@ -258,9 +260,8 @@ template <class Report>
     std::exception_ptr failure;
     // A worker's error stops the others after their current task and is
     // rethrown here.
-    const auto work = [&] {
+    const auto work = [&](RunnerCache& runners) {
         try {
-            RunnerCache runners(c.name);
             for (std::size_t i = next++; i < to_run.size(); i = next++) {
                 const std::size_t k = to_run[i];
                 outputs[k] = execute(c, tasks[k], runners, results);
@@ -275,8 +276,8 @@ template <class Report>
         }
     };
     std::vector<std::thread> threads;
-    for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work);
-    work();
+    for (std::size_t w = 1; w < workers.size(); ++w) threads.emplace_back(work, std::ref(workers[w]));
+    work(workers.front());
     for (auto& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
 
@@ -302,9 +303,12 @@ template <class Report>
 template <class Report>
 [[nodiscard]] CampaignResults run_campaign(const CampaignSpec& c, const Cluster& cluster, std::size_t workers,
                                            Journal& journal, Report report) {
+    // Engines are built once per worker and campaign, not per round.
+    std::vector<RunnerCache> runners;
+    for (std::size_t w = 0; w < std::max<std::size_t>(workers, 1); ++w) runners.emplace_back(c.name);
     CampaignResults results(c.groups.size());
     for (auto tasks = planning_round(c, results); !tasks.empty(); tasks = planning_round(c, results)) {
-        const auto outputs = run_round(c, tasks, results, cluster, workers, journal, report);
+        const auto outputs = run_round(c, tasks, results, cluster, runners, journal, report);
         for (std::size_t k = 0; k < tasks.size(); ++k) {
             auto& group = results[tasks[k].group];
             group.resize(std::max(group.size(), tasks[k].query + 1));
@@ -312,7 +316,7 @@ template <class Report>
         }
     }
     const std::vector<Task> rollouts = select_plans(c, results);
-    const auto outputs = run_round(c, rollouts, results, cluster, workers, journal, report);
+    const auto outputs = run_round(c, rollouts, results, cluster, runners, journal, report);
     for (std::size_t k = 0; k < rollouts.size(); ++k) {
         SuccessCount& s = results[rollouts[k].group][rollouts[k].query].evaluations[rollouts[k].evaluation];
         s.successes = static_cast<std::size_t>(outputs[k].at(0));
