@@ -35,7 +35,7 @@ constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
   --queries Q           queries per line of the figure (default: the paper's); table1:
                         solved queries (plans) per line, planning more queries until
                         each line has them
-  --max-queries M       table1: at most M queries per line (default 4 Q; --quick: 2 Q)
+  --max-queries M       table1: at most M queries per line (default 8 Q; --quick: 2 Q)
   --time S              wall-clock budget per query in seconds (default: the paper's, or 420)
   --iterations I        also stop a query after I expansions (default 0 = time only);
                         with a large --time the results do not depend on the machine
@@ -61,7 +61,7 @@ constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
 struct Scale {
     bool quick = false;
     std::size_t queries = 0;      ///< 0 = the campaign's own
-    std::size_t max_queries = 0;  ///< table1; 0 = 4 × its plans
+    std::size_t max_queries = 0;  ///< table1; 0 = 8 × its plans
 };
 
 std::string default_eval_backend() {
@@ -123,7 +123,9 @@ CampaignSpec table_campaign(const Scale& scale, const std::string& eval_backend,
     std::vector<EvaluationSpec> rollouts;
     for (const std::size_t n : eval_rollouts) rollouts.push_back({eval_backend, n});
     if (eval_backend != c.backend) rollouts.push_back({c.backend, scale.quick ? std::size_t{5} : std::size_t{100}});
-    const std::size_t max_queries = scale.max_queries > 0 ? scale.max_queries : (scale.quick ? 2 : 4) * plans;
+    // 8 × plans: Rail-3D's AO-B-EST solves about one query in eight within 60 s
+    // (docs/benchmarks.md, Table I), and needs that many for its 14 plans.
+    const std::size_t max_queries = scale.max_queries > 0 ? scale.max_queries : (scale.quick ? 2 : 8) * plans;
     if (max_queries < plans)
         throw UsageError("--max-queries: value " + std::to_string(max_queries) + " is below the " +
                          std::to_string(plans) + " plans asked for");
