@@ -20,6 +20,8 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
+# The same JSON gives the same SVG, so a redrawn figure shows in git only if it changed.
+matplotlib.rcParams["svg.hashsalt"] = "aobest"
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse, Polygon  # noqa: E402
 
@@ -28,7 +30,8 @@ BENCHMARKS = ["peg-3d", "peg-5d", "puzzle-3d", "puzzle-5d", "rail-3d"]
 
 def save(fig, out, name):
     for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out, name + "." + ext), dpi=150, bbox_inches="tight")
+        metadata = {"Date": None} if ext == "svg" else None
+        fig.savefig(os.path.join(out, name + "." + ext), dpi=150, bbox_inches="tight", metadata=metadata)
     plt.close(fig)
     print("drew %s.png and %s.svg" % (name, name))
 

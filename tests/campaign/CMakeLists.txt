@@ -45,11 +45,11 @@ if(AOBEST_PLOT_PYTHON)
 endif()
 if(AOBEST_PLOT_PYTHON AND no_matplotlib EQUAL 0)
     add_test(NAME campaign.plots
-        COMMAND "${AOBEST_PLOT_PYTHON}" "${PROJECT_SOURCE_DIR}/examples/plots/plot_campaign.py"
-            --out "${results}/figures" --scenes "${PROJECT_SOURCE_DIR}/examples/scenes"
-            "${results}/fig4.json" "${results}/fig6.json" "${results}/table1.json" "${results}/fig2.json")
-    set_tests_properties(campaign.plots PROPERTIES FIXTURES_REQUIRED campaign_results
-        PASS_REGULAR_EXPRESSION "drew fig4.png.*drew fig5.png.*drew fig6.png.*drew table1.png.*drew fig2.png.*drew scenes.png")
+        COMMAND "${CMAKE_COMMAND}" "-DPYTHON=${AOBEST_PLOT_PYTHON}"
+            "-DPLOT=${PROJECT_SOURCE_DIR}/examples/plots/plot_campaign.py"
+            "-DSCENES=${PROJECT_SOURCE_DIR}/examples/scenes" "-DRESULTS=${results}"
+            "-DWORK_DIR=${results}/figures" -P "${CMAKE_CURRENT_SOURCE_DIR}/plots_reproducible.cmake")
+    set_tests_properties(campaign.plots PROPERTIES FIXTURES_REQUIRED campaign_results)
 else()
     message(STATUS "aobest: no campaign.plots test (needs python3-matplotlib)")
 endif()
