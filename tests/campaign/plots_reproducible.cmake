@@ -3,6 +3,7 @@
 # date, fixed ids), so that a redrawn figure shows in git only when its data
 # changed.
 set(figures fig4 fig5 fig6 table1 fig2 scenes)
+file(REMOVE_RECURSE "${WORK_DIR}")  # a figure left by an earlier run must not count
 foreach(pass first second)
     execute_process(COMMAND "${PYTHON}" "${PLOT}" --out "${WORK_DIR}/${pass}" --scenes "${SCENES}"
             "${RESULTS}/fig4.json" "${RESULTS}/fig6.json" "${RESULTS}/table1.json" "${RESULTS}/fig2.json"
