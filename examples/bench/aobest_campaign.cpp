@@ -61,7 +61,7 @@ constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
 struct Scale {
     bool quick = false;
     std::size_t queries = 0;      ///< 0 = the campaign's own
-    std::size_t max_queries = 0;  ///< table1; 0 = 8 × its plans
+    std::size_t max_queries = 0;  ///< table1; 0 = 8 × its plans (--quick: 2 ×)
 };
 
 std::string default_eval_backend() {
