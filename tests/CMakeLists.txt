@@ -34,6 +34,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/models/bad_input.cpp
     unit/planners/search_tree.cpp
     unit/planners/best.cpp
+    unit/planners/best_rules.cpp
     unit/planners/ao_x.cpp
     unit/planners/held_out_check.cpp
     unit/io/json.cpp

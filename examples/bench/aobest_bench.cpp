@@ -30,11 +30,18 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
   --scene-file PATH     plan the scene in a scene file (docs/scene-files.md) instead
   --planner KIND        est | best | ao-best (default best); est = one nominal particle
   --particles N         particles of B-EST and AO-B-EST (default 10)
+  --plan-time-step S    integrate planning at S seconds, a whole multiple of the scene's step;
+                        the plans are still rolled out at the scene's step (default: the scene
+                        file's planner.time_step_s)
   --time S              wall-clock budget per query in seconds (default 10)
+  --max-expansions E    also stop a query after E expansions, whichever budget ends first
+                        (default 0 = time only); with a long --time the trees and plans
+                        no longer depend on the machine's speed
   --queries Q           number of queries (default 10)
   --rollouts M          Monte-Carlo rollouts per plan, 0 for none (default 200)
   --seed S              base seed (default 1)
-  --threads T           threads propagating particles, or expansions with --batch (default 1)
+  --threads T           threads of one pool: a batch's expansions with --batch, else each
+                        expansion's particles; and the rollouts' particles (default 1)
   --batch B             expansions drawn together and integrated on the threads (default 1:
                         Algorithm 1 as written; the tree depends on B, not on T)
   --held-out M          est and best: check each solution on M held-out grasps and restart
@@ -66,8 +73,10 @@ void write_json(const std::string& path, const SceneRunner& runner, const std::s
     json.begin_object();
     json.field("scene", runner.scene).field("backend", runner.backend).field("eval_backend", eval_backend);
     json.field("planner", to_string(options.planner));
+    json.field("plan_time_step_s", runner.plan_time_step_s).field("time_step_s", runner.time_step_s);
     json.field("particles", options.planner == PlannerKind::est ? std::size_t{1} : options.particles);
-    json.field("time_budget_s", options.time_s).field("rollouts", options.rollouts);
+    json.field("time_budget_s", options.time_s).field("max_expansions", options.iterations);
+    json.field("rollouts", options.rollouts);
     json.field("seed", static_cast<std::size_t>(seed)).field("threads", threads);
     json.field("tree", options.reuse_tree ? "reuse" : "restart").field("batch", options.batch_size);
     json.field("held_out", options.held_out).field("held_out_min_success", options.held_out_min_success);
@@ -100,7 +109,8 @@ void write_json(const std::string& path, const SceneRunner& runner, const std::s
 
 int run(int argc, char** argv) {
     const Arguments args(argc, argv,
-                         {"--scene", "--scene-file", "--backend", "--eval-backend", "--planner", "--particles", "--time", "--queries", "--rollouts",
+                         {"--scene", "--scene-file", "--backend", "--eval-backend", "--planner", "--particles", "--plan-time-step",
+                          "--time", "--max-expansions", "--queries", "--rollouts",
                           "--seed", "--threads", "--batch", "--held-out", "--held-out-min", "--tree", "--cost-at", "--json"},
                          {"--list", "--help"});
     if (args.has("--help")) {
@@ -115,6 +125,7 @@ int run(int argc, char** argv) {
     options.planner = parse_planner(args.text("--planner", "best"));
     options.particles = args.count("--particles", 10, 1);
     options.time_s = args.positive("--time", 10.0);
+    options.iterations = args.count("--max-expansions", 0);
     options.rollouts = args.count("--rollouts", 200);
     options.held_out = args.count("--held-out", 0);
     options.held_out_min_success = args.positive("--held-out-min", 0.96);
@@ -130,15 +141,16 @@ int run(int argc, char** argv) {
     const std::uint64_t seed = args.count("--seed", 1);
     const std::size_t threads = args.count("--threads", 1, 1);
     options.batch_size = args.count("--batch", 1, 1);
-    options.expansion_threads = options.batch_size > 1 ? threads : 1;
-    const std::size_t particle_threads = options.batch_size > 1 ? 1 : threads;
+    options.threads = threads;
     const std::vector<double> checkpoints = args.positive_list("--cost-at");
     const std::string scene = args.text("--scene", "toy-peg");
     const std::string backend = args.text("--backend", "analytic");
 
+    const double plan_time_step_s = args.positive("--plan-time-step", 0.0);
     const auto runner = args.has("--scene-file")
-                            ? scene_file_runner(args.text("--scene-file", ""), backend, particle_threads)
-                            : find_scene(scene, backend, particle_threads);
+                            ? scene_file_runner(args.text("--scene-file", ""), backend, threads,
+                                                plan_time_step_s)
+                            : find_scene(scene, backend, threads, plan_time_step_s);
     if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");
     const std::string eval_backend = args.text("--eval-backend", backend);
     if (eval_backend != backend) {

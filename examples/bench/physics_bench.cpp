@@ -3,7 +3,9 @@
 //  - particle-steps per second in free space and in sliding contact,
 //  - B-EST expansions per second on the backend's peg scene,
 //  - the share of planning time spent outside the physics step (planner
-//    overhead: impedance, cost, tree, cell map, threads).
+//    overhead: impedance, cost, tree, cell map, threads);
+//  - B-EST's speed-up on two threads, against a trivially parallel loop in
+//    the same run, and the physics time that abandoning lost segments saves.
 // Each figure is the median of --repeats runs, on one thread.
 //
 //   aobest-physics-bench [--seconds 3] [--repeats 3]
@@ -19,6 +21,10 @@
 #include <cstring>
 #include <cstdio>
 #include <string>
+#include <thread>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -101,10 +107,46 @@ Figures measure(const Engine& engine, AssemblyTask task, std::size_t particles, 
     return {median(free_runs), median(contact_runs), median(expansion_runs), median(overhead_runs)};
 }
 
+// Seconds B-EST takes for `iterations` expansions (restarting after each
+// solution; or AO-B-EST, whose rounds have a cost bound), and the node costs
+// of the last tree, to compare trees by.
+template <class Dynamics>
+std::pair<double, std::vector<double>> timed_best(const Dynamics& dyn, const AssemblyTask& task,
+                                                  std::size_t iterations, bool anytime = false) {
+    auto planner = make_best(dyn, task, task.start_belief(10, 5), 5);
+    Termination stop = Termination::after_iterations(iterations);
+    const auto t0 = Clock::now();
+    if (anytime) (void)ao_x(planner, stop);
+    while (!stop.reached(planner.iterations()))
+        if (planner.plan(stop).solved()) planner.restart();
+    const double seconds = seconds_since(t0);
+    std::vector<double> costs;
+    for (const auto& node : planner.tree().nodes()) costs.push_back(node.cost);
+    return {seconds, std::move(costs)};
+}
+
+bool same_costs(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// What two threads give for work that shares nothing: two one-thread B-EST
+// runs at once against one alone.
+template <class Engine>
+double trivially_parallel_speedup(const Engine& engine, AssemblyTask task, std::size_t iterations) {
+    task.planner.threads = 1;
+    const AssemblyDynamics<Engine> dyn(engine, task.assembly);
+    const double alone = timed_best(dyn, task, iterations).first;
+    const auto t0 = Clock::now();
+    std::thread other([&] { (void)timed_best(dyn, task, iterations); });
+    (void)timed_best(dyn, task, iterations);
+    other.join();
+    return 2.0 * alone / seconds_since(t0);
+}
+
 // B-EST for a fixed number of iterations with 1 and with 2 threads: the
-// speed-up, and whether both grew the same tree (node count and the bits
-// of every node's cost). `batch` 1 splits each expansion's particles over
-// the threads; more integrates that many expansions at once, one each.
+// speed-up, against what a trivially parallel loop gets in the same run, and
+// whether both grew the same tree. `batch` 1 splits each expansion's
+// particles over the threads; more integrates that many expansions at once.
 template <class Engine>
 void thread_speedup(const char* backend, const Engine& engine, AssemblyTask task, std::size_t iterations,
                     std::size_t batch) {
@@ -112,24 +154,38 @@ void thread_speedup(const char* backend, const Engine& engine, AssemblyTask task
     std::vector<double> costs[2];
     task.planner.batch_size = batch;
     for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
-        task.assembly.threads = batch > 1 ? 1 : threads;
-        task.planner.expansion_threads = batch > 1 ? threads : 1;
+        task.planner.threads = threads;
         const AssemblyDynamics<Engine> dyn(engine, task.assembly);
-        auto planner = make_best(dyn, task, task.start_belief(10, 5), 5);
-        Termination stop = Termination::after_iterations(iterations);
-        const auto t0 = Clock::now();
-        while (!stop.reached(planner.iterations()))
-            if (planner.plan(stop).solved()) break;
-        seconds[threads - 1] = seconds_since(t0);
-        for (const auto& node : planner.tree().nodes()) costs[threads - 1].push_back(node.cost);
+        std::tie(seconds[threads - 1], costs[threads - 1]) = timed_best(dyn, task, iterations);
     }
-    const bool same = costs[0].size() == costs[1].size() &&
-                      std::memcmp(costs[0].data(), costs[1].data(), costs[0].size() * sizeof(double)) == 0;
+    const double trivial = trivially_parallel_speedup(engine, task, iterations);
+    const double speedup = seconds[0] / seconds[1];
     const std::string mode = batch > 1 ? "batches of " + std::to_string(batch) : std::string("particle chunks");
-    std::printf("%-9s B-EST N = 10, %zu iterations, %s: 1 thread %.2f s, 2 threads %.2f s, speed-up %.2fx, "
-                "same tree: %s (%zu nodes)\n",
-                backend, iterations, mode.c_str(), seconds[0], seconds[1], seconds[0] / seconds[1],
-                same ? "yes" : "NO", costs[0].size());
+    std::printf("%-9s B-EST N = 10, %zu iterations, %s: 1 thread %.2f s, 2 threads %.2f s, speed-up %.2fx "
+                "(a trivially parallel loop %.2fx: %.0f %%), same tree: %s (%zu nodes)\n",
+                backend, iterations, mode.c_str(), seconds[0], seconds[1], speedup, trivial,
+                100.0 * speedup / trivial, same_costs(costs[0], costs[1]) ? "yes" : "NO", costs[0].size());
+}
+
+// The physics time that abandoning lost segments saves in AO-B-EST (the tree
+// is the same).
+template <class Engine>
+void abandon_saving(const char* backend, const Engine& engine, AssemblyTask task, std::size_t iterations) {
+    const TimedEngine<Engine> timed(engine);
+    task.assembly.threads = 1;
+    const AssemblyDynamics<TimedEngine<Engine>> dyn(timed, task.assembly);
+    double physics[2] = {0, 0}, total[2] = {0, 0};
+    std::vector<double> costs[2];
+    for (const bool abandon : {false, true}) {
+        task.planner.abandon_lost_segments = abandon;
+        timed.reset_clock();
+        std::tie(total[abandon], costs[abandon]) = timed_best(dyn, task, iterations, true);
+        physics[abandon] = timed.step_seconds();
+    }
+    std::printf("%-9s AO-B-EST N = 10, %zu iterations, abandoning lost segments: physics %.2f s -> %.2f s "
+                "(%.0f %% saved), planning %.2f s -> %.2f s, same tree: %s\n",
+                backend, iterations, physics[0], physics[1], 100.0 * (1.0 - physics[1] / physics[0]), total[0],
+                total[1], same_costs(costs[0], costs[1]) ? "yes" : "NO");
 }
 
 void print(const char* backend, const char* scene, std::size_t n, const Figures& f) {
@@ -176,6 +232,10 @@ int run(int argc, char** argv) {
         thread_speedup("bullet", bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 1000, batch);
 #endif
     }
+    abandon_saving("analytic", analytic::PlanarBoxEngine(toy.scene), toy.task, 6000);
+#ifdef AOBEST_BENCH_WITH_BULLET
+    abandon_saving("bullet", bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 4000);
+#endif
     return 0;
 }
 

@@ -51,7 +51,9 @@ struct QueryOptions {
     std::size_t rollouts = 0;    ///< Monte-Carlo evaluation per plan; 0 = none
     bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart
     std::size_t batch_size = 1;         ///< BestParams::batch_size
-    std::size_t expansion_threads = 1;  ///< BestParams::expansion_threads
+    /// BestParams::threads; 0 = the scene's AssemblyParams::threads (which
+    /// the rollouts use)
+    std::size_t threads = 0;
     /// est and best: check each solution on this many held-out grasps and
     /// restart below `held_out_min_success` (planners/held_out_check.hpp); 0 = off
     std::size_t held_out = 0;
@@ -71,6 +73,8 @@ struct QueryRecord {
     double held_out_success = std::numeric_limits<double>::quiet_NaN();  ///< NaN without the check
     std::size_t candidates = 0;  ///< solutions checked on held-out grasps
     std::size_t iterations = 0;
+    std::size_t iterations_to_first = 0;  ///< expansions tried up to the first solution
+    ExpansionStats expansions;            ///< where all the query's expansions went
     std::size_t nodes = 0;
     double plan_duration_s = 0.0;
     std::vector<SetPointRamp> controls;
@@ -92,7 +96,7 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     const bool nominal = options.planner == PlannerKind::est;
     AssemblyTask planning = task;
     planning.planner.batch_size = options.batch_size;
-    planning.planner.expansion_threads = options.expansion_threads;
+    planning.planner.threads = options.threads > 0 ? options.threads : task.assembly.threads;
     auto planner = make_best(dynamics, planning, task.start_belief(options.particles, seed, nominal), seed);
     Termination stop(options.time_s, options.iterations > 0 ? options.iterations : Termination::unlimited_iterations);
     if (progress) stop.on_progress(progress, 0.2);
@@ -103,6 +107,7 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     if (options.planner == PlannerKind::ao_best) {
         auto result = ao_x(planner, stop, AoxParams{.reuse_tree = options.reuse_tree});
         for (const auto& p : result.cost_history) record.cost_history.emplace_back(p.elapsed_s, p.best_cost);
+        if (!result.cost_history.empty()) record.iterations_to_first = result.cost_history.front().iterations;
         plan = std::move(result.best);
     } else if (options.held_out > 0) {
         auto success_of = [&](const auto& candidate) {
@@ -115,12 +120,15 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
         record.candidates = result.candidates;
         plan = std::move(result.best);
         if (plan.solved()) record.cost_history.emplace_back(plan.elapsed_s, plan.cost);
+        record.iterations_to_first = plan.iterations;
     } else {
         plan = planner.plan(stop);
         if (plan.solved()) record.cost_history.emplace_back(plan.elapsed_s, plan.cost);
+        record.iterations_to_first = plan.iterations;
     }
     record.solved = plan.solved();
     record.iterations = planner.iterations();
+    record.expansions = planner.stats();
     record.nodes = planner.node_count();
     if (!record.solved) return record;
     record.time_to_first_s = record.cost_history.front().first;

@@ -27,6 +27,8 @@ namespace aobest::bench {
 struct SceneRunner {
     std::string scene;
     std::string backend;
+    double plan_time_step_s = 0.0;  ///< the step planning integrates at
+    double time_step_s = 0.0;       ///< the step plans are rolled out at
     std::function<QueryRecord(const QueryOptions&, std::uint64_t seed, const ProgressLine&)> run;
     Evaluator evaluate;  ///< rollouts on this runner's dynamics
     /// The planning belief of a query (particles, seed, nominal as in
@@ -39,27 +41,41 @@ struct SceneRunner {
 struct SceneEntry {
     std::string scene;
     std::string backend;
-    std::function<SceneRunner(std::size_t threads)> make;
+    /// threads: per planner; plan_time_step_s: 0 for the scene's own
+    std::function<SceneRunner(std::size_t threads, double plan_time_step_s)> make;
 };
 
-/// A runner over any dynamics: the dynamics is shared by the runner's calls.
+/// A runner that plans on `planning` and rolls plans out on `executing` (the
+/// same model, at the scene's time step where planning takes a coarser one);
+/// both are shared by the runner's calls.
 template <class Dynamics>
-SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Dynamics dynamics) {
-    auto shared = std::make_shared<const Dynamics>(std::move(dynamics));
-    SceneRunner runner{std::move(scene), std::move(backend), {}, {}, {}};
-    runner.run = [shared, task](const QueryOptions& options, std::uint64_t seed, const ProgressLine& progress) {
-        return run_query(*shared, task, options, seed, progress);
-    };
-    runner.evaluate = [shared, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
+SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Dynamics planning,
+                        Dynamics executing) {
+    auto plan_on = std::make_shared<const Dynamics>(std::move(planning));
+    auto run_on = std::make_shared<const Dynamics>(std::move(executing));
+    SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}};
+    runner.evaluate = [run_on, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
                                      std::uint64_t seed) {
-        return evaluate_controls(*shared, task, controls, rollouts, seed);
+        return evaluate_controls(*run_on, task, controls, rollouts, seed);
     };
-    runner.knots = [shared, task](const std::vector<SetPointRamp>& controls, std::size_t particles,
-                                  std::uint64_t seed, bool nominal) {
-        auto workspace = shared->make_workspace();
-        return replay(*shared, task.start_belief(particles, seed, nominal), controls, workspace).beliefs;
+    runner.run = [plan_on, task, evaluate = runner.evaluate](QueryOptions options, std::uint64_t seed,
+                                                               const ProgressLine& progress) {
+        if (!options.evaluate_with) options.evaluate_with = evaluate;
+        return run_query(*plan_on, task, options, seed, progress);
+    };
+    runner.knots = [plan_on, task](const std::vector<SetPointRamp>& controls, std::size_t particles,
+                                   std::uint64_t seed, bool nominal) {
+        auto workspace = plan_on->make_workspace();
+        return replay(*plan_on, task.start_belief(particles, seed, nominal), controls, workspace).beliefs;
     };
     return runner;
+}
+
+template <class Dynamics>
+SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Dynamics dynamics) {
+    Dynamics executing = dynamics;
+    return make_runner(std::move(scene), std::move(backend), std::move(task), std::move(dynamics),
+                       std::move(executing));
 }
 
 /// The shipped scene files (examples/scenes/, found through AOBEST_SCENE_DIR).
@@ -67,43 +83,59 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     return std::string(AOBEST_SCENE_DIR) + "/" + name + ".json";
 }
 
+/// The scene file's assembly model on `Engine`, at the file's time step.
+template <class Engine, class SceneFrom>
+[[nodiscard]] AssemblyDynamics<Engine> dynamics_of(const SceneFile& file, SceneFrom scene_from) {
+    return AssemblyDynamics<Engine>(Engine(scene_from(file)), file.task.assembly);
+}
+
 /// A runner for a scene file on a backend, or nothing for an unknown backend.
+/// Plans at `plan_time_step_s` (0: the file's `planner.time_step_s`, else its
+/// `time_step_s`) and rolls the plans out at the file's `time_step_s`.
 [[nodiscard]] inline std::optional<SceneRunner> scene_file_runner(const std::string& path, const std::string& backend,
-                                                                  std::size_t threads) {
+                                                                  std::size_t threads, double plan_time_step_s = 0.0) {
     SceneFile file = load_scene_file(path);
     file.task.assembly.threads = threads;
+    SceneFile planning = file;
+    planning.time_step_s = plan_time_step_s > 0.0 ? plan_time_step_s : file.plan_time_step_s;
     const std::string name = file.task.name.empty() ? path : file.task.name;
+    auto runner_on = [&]<class Engine>(auto scene_from) {
+        return make_runner(name, backend, file.task, dynamics_of<Engine>(planning, scene_from),
+                           dynamics_of<Engine>(file, scene_from));
+    };
     if (backend == "analytic")
-        return make_runner(name, backend, file.task,
-                           AssemblyDynamics<analytic::PlanarBoxEngine>(
-                               analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task.assembly));
+        return runner_on.template operator()<analytic::PlanarBoxEngine>(
+            [](const SceneFile& f) { return analytic::scene_from(f); });
 #ifdef AOBEST_BENCH_WITH_BULLET
     if (backend == "bullet")
-        return make_runner(name, backend, file.task,
-                           AssemblyDynamics<bullet::BulletEngine>(bullet::BulletEngine(bullet::scene_from(file)),
-                                                                  file.task.assembly));
+        return runner_on.template operator()<bullet::BulletEngine>(
+            [](const SceneFile& f) { return bullet::scene_from(f); });
 #endif
 #ifdef AOBEST_BENCH_WITH_SIMBODY
     if (backend == "simbody")
-        return make_runner(name, backend, file.task,
-                           AssemblyDynamics<simbody::SimbodyEngine>(simbody::SimbodyEngine(simbody::scene_from(file)),
-                                                                    file.task.assembly));
+        return runner_on.template operator()<simbody::SimbodyEngine>(
+            [](const SceneFile& f) { return simbody::scene_from(f); });
 #endif
     return std::nullopt;
 }
 
 /// The paper's five benchmarks, shipped as scene files.
 inline constexpr std::array<const char*, 5> paper_benchmarks{"peg-3d", "peg-5d", "puzzle-3d", "puzzle-5d", "rail-3d"};
+/// Peg under the other reading of the paper's tolerance (20 mm peg, 21 mm hole).
+inline constexpr std::array<const char*, 2> wide_peg_scenes{"peg-3d-wide", "peg-5d-wide"};
 
 [[nodiscard]] inline const std::vector<SceneEntry>& scene_registry() {
     static const std::vector<SceneEntry> entries = [] {
         std::vector<SceneEntry> list{
-            {"toy-peg", "analytic", [](std::size_t threads) {
+            {"toy-peg", "analytic", [](std::size_t threads, double plan_time_step_s) {
                  analytic::ToyPeg toy = analytic::toy_peg();
                  toy.task.assembly.threads = threads;
+                 analytic::PlanarBoxScene planning = toy.scene;
+                 if (plan_time_step_s > 0.0) planning.time_step_s = plan_time_step_s;
+                 using Dynamics = AssemblyDynamics<analytic::PlanarBoxEngine>;
                  return make_runner("toy-peg", "analytic", toy.task,
-                                    AssemblyDynamics<analytic::PlanarBoxEngine>(analytic::PlanarBoxEngine(toy.scene),
-                                                                                toy.task.assembly));
+                                    Dynamics(analytic::PlanarBoxEngine(planning), toy.task.assembly),
+                                    Dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task.assembly));
              }}};
         std::vector<std::string> engines;
 #ifdef AOBEST_BENCH_WITH_BULLET
@@ -112,11 +144,15 @@ inline constexpr std::array<const char*, 5> paper_benchmarks{"peg-3d", "peg-5d",
 #ifdef AOBEST_BENCH_WITH_SIMBODY
         engines.emplace_back("simbody");
 #endif
-        for (const auto& engine : engines)
-            for (const std::string scene : paper_benchmarks)
-                list.push_back({scene, engine, [scene, engine](std::size_t threads) {
-                                    return *scene_file_runner(shipped_scene(scene), engine, threads);
+        auto add = [&](const std::string& scene) {
+            for (const auto& engine : engines)
+                list.push_back({scene, engine, [scene, engine](std::size_t threads, double plan_time_step_s) {
+                                    return *scene_file_runner(shipped_scene(scene), engine, threads,
+                                                              plan_time_step_s);
                                 }});
+        };
+        for (const std::string scene : paper_benchmarks) add(scene);
+        for (const std::string scene : wide_peg_scenes) add(scene);
         return list;
     }();
     return entries;
@@ -130,8 +166,8 @@ inline constexpr std::array<const char*, 5> paper_benchmarks{"peg-3d", "peg-5d",
 }
 
 [[nodiscard]] inline std::optional<SceneRunner> find_scene(const std::string& scene, const std::string& backend,
-                                                           std::size_t threads) {
-    if (const SceneEntry* entry = registered(scene, backend)) return entry->make(threads);
+                                                           std::size_t threads, double plan_time_step_s = 0.0) {
+    if (const SceneEntry* entry = registered(scene, backend)) return entry->make(threads, plan_time_step_s);
     return std::nullopt;
 }
 

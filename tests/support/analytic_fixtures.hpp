@@ -38,7 +38,7 @@ struct FreeSpaceTask {
     AssemblyTask task;
     AnalyticDynamics dynamics;
 
-    explicit FreeSpaceTask(std::size_t threads = 1) : task(make_task()), dynamics(make(threads)) {}
+    FreeSpaceTask() : task(make_task()), dynamics(analytic::PlanarBoxEngine(peg_scene()), task.assembly) {}
 
     [[nodiscard]] AssemblyBest<AnalyticDynamics> planner(std::uint64_t seed, std::size_t particles = 4) const {
         return make_best(dynamics, task, task.start_belief(particles, seed), seed);
@@ -60,11 +60,6 @@ private:
         t.assembly.bounds.min_position_m = Vector3(-0.03, -1.0, -0.03);
         t.assembly.bounds.max_position_m = Vector3(0.04, 1.0, 0.02);
         return t;
-    }
-    AnalyticDynamics make(std::size_t threads) const {
-        AssemblyParams params = task.assembly;
-        params.threads = threads;
-        return {analytic::PlanarBoxEngine(peg_scene()), params};
     }
 };
 

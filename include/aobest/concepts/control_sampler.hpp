@@ -27,4 +27,19 @@ concept StoppingSampler = ControlSampler<S, B, U> && requires(const S& sampler, 
     { sampler.stop_controls(belief) } -> std::same_as<std::vector<U>>;
 };
 
+/// Refinement `SteeringSampler`: the sampler can also draw a target point in
+/// the belief's projection space (`sample_target`), measure how far a
+/// projection is from it (`distance`, >= 0), and draw a control that moves a
+/// belief toward it (`steer`). B-EST then expands a share of its nodes as RRT
+/// does (LaValle 1998): the node nearest a random target, toward it. All
+/// three use only `rng` for randomness.
+template <class S, class B, class U>
+concept SteeringSampler =
+    ControlSampler<S, B, U> && requires(const S& sampler, const B& belief, Rng& rng,
+                                        const typename B::projection_type& point) {
+        { sampler.sample_target(rng) } -> std::same_as<typename B::projection_type>;
+        { sampler.distance(point, point) } -> std::convertible_to<double>;
+        { sampler.steer(belief, point, rng) } -> std::same_as<U>;
+    };
+
 }  // namespace aobest

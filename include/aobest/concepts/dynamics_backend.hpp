@@ -21,14 +21,33 @@
 
 #include <concepts>
 #include <cstddef>
+#include <limits>
 
 namespace aobest {
+
+namespace detail {
+class ThreadPool;  // detail/thread_pool.hpp
+}  // namespace detail
 
 /// What one `propagate` call reports besides the child belief.
 struct SegmentOutcome {
     double cost = 0.0;          ///< ∫ ℓ dt over the segment (Eq. 5)
     std::size_t removed = 0;    ///< particles removed during the segment
     bool in_bounds = true;      ///< false when the segment left the bounded state space
+    /// true when the backend stopped simulating because `SegmentLimits` made
+    /// the child invalid: `to` is then not a belief to keep, and cost and
+    /// removed count only what was simulated.
+    bool abandoned = false;
+};
+
+/// What the planner's isValid will accept of a segment, told to the backend
+/// beforehand so that it can stop simulating a child that is already lost.
+struct SegmentLimits {
+    /// a child with fewer alive particles is rejected (0: no limit)
+    std::size_t min_alive = 0;
+    /// a segment whose cost reaches this is rejected (the AO-x bound minus
+    /// the parent's cost-to-come)
+    double max_cost = std::numeric_limits<double>::infinity();
 };
 
 template <class D>
@@ -42,5 +61,30 @@ concept DynamicsBackend = requires(const D& dynamics, const typename D::belief_t
     { dynamics.time_step() } -> std::convertible_to<double>;
     { dynamics.duration(control) } -> std::convertible_to<double>;
 };
+
+/// Refinement `PoolDynamics`: `make_workspace(pool)` gives a workspace that
+/// runs its parallel work on the caller's thread pool (`nullptr`: on the
+/// calling thread alone). A planner that also runs expansions concurrently
+/// then owns the one pool of the process: it hands it to the workspace of a
+/// lone expansion, and a null pool to each of a concurrent batch, so the two
+/// levels never nest and never oversubscribe the cores.
+template <class D>
+concept PoolDynamics = DynamicsBackend<D> && requires(const D& dynamics, detail::ThreadPool* pool) {
+    { dynamics.make_workspace(pool) } -> std::same_as<typename D::workspace_type>;
+};
+
+/// Refinement `AbandoningDynamics`: `propagate(from, control, to, workspace,
+/// limits)` may stop as soon as the child breaks `limits` for certain, and
+/// then says so in `SegmentOutcome::abandoned`. A child it does not abandon
+/// is bit-identical to the one of the four-argument call, so the planner's
+/// tree does not change; only the physics time spent on rejected children
+/// does.
+template <class D>
+concept AbandoningDynamics =
+    DynamicsBackend<D> && requires(const D& dynamics, const typename D::belief_type& from,
+                                   const typename D::control_type& control, typename D::belief_type& to,
+                                   typename D::workspace_type& workspace, const SegmentLimits& limits) {
+        { dynamics.propagate(from, control, to, workspace, limits) } -> std::same_as<SegmentOutcome>;
+    };
 
 }  // namespace aobest

@@ -49,7 +49,8 @@ struct SceneFile {
     std::vector<MeshRef> part_meshes;   ///< more of the part, as convex pieces
     std::vector<Box> environment;       ///< the static geometry
     std::vector<MeshRef> environment_meshes;
-    double time_step_s = 1e-3;
+    double time_step_s = 1e-3;          ///< the physics step plans are executed and evaluated at
+    double plan_time_step_s = 1e-3;     ///< the step planning integrates at (`planner.time_step_s`)
     ContactSettings contact;
     std::size_t particles = 10;         ///< N of B-EST
     double time_budget_s = 60.0;        ///< planning budget per query
@@ -300,6 +301,7 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
     sampler.number("stop_probability", task.sampler.stop_probability);
     sampler.number("stop_duration_s", task.sampler.stop_duration_s);
     sampler.number("settle_duration_s", task.sampler.settle_duration_s);
+    sampler.number("steer_rotation_length_m", task.sampler.steer_rotation_length_m);
     sampler.finish();
     auto cells = root.object("cells", empty);
     double cell_position = 0.005, cell_rotation = 0.1;
@@ -313,11 +315,14 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
     auto planner = root.object("planner", empty);
     planner.count("particles", scene.particles);
     planner.number("time_budget_s", scene.time_budget_s);
+    scene.plan_time_step_s = scene.time_step_s;
+    planner.number("time_step_s", scene.plan_time_step_s);
     planner.number("min_surviving_fraction", task.planner.min_surviving_fraction);
     planner.number("max_plan_duration_s", task.planner.max_plan_duration_s);
     planner.number("cost_cells", task.planner.cost_cells);
     planner.number("goal_bias", task.planner.goal_bias);
     planner.count("guide_nodes", task.planner.guide_nodes);
+    planner.number("directed_share", task.planner.directed_share);
     planner.choice("belief_sampling", task.belief_sampling,
                    std::array{BeliefSampling::independent, BeliefSampling::stratified},
                    "must be \"independent\" or \"stratified\"");
@@ -351,7 +356,14 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
         task.goal.validate();
         task.noise.validate();
         task.assembly.validate();
+        require_positive("planner.time_step_s", scene.plan_time_step_s);
+        if (const double ratio = scene.plan_time_step_s / scene.time_step_s;
+            ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
+            detail::refuse("planner.time_step_s", detail::describe(scene.plan_time_step_s),
+                           "must be a whole multiple of time_step_s = " + detail::describe(scene.time_step_s) +
+                               ", so that plans can be executed at it");
         task.sampler.validate(scene.time_step_s);
+        task.sampler.validate(scene.plan_time_step_s);
         task.planner.validate();
         require_positive("planner.time_rate_W", task.time_rate_W);
     } catch (const InvalidInput& e) {

@@ -12,7 +12,8 @@
 //     ℓ(p_i)), ℓ evaluated at the start of each step (Eq. 5, rectangle rule).
 //
 // Parallelism: the particles are split into contiguous chunks, one physics
-// world per chunk, run on a thread pool. Particles are independent (each
+// world per chunk, run on the workspace's thread pool (its own, or one a
+// planner shares with it). Particles are independent (each
 // touches only the static environment) and each step's cost is reduced in
 // particle order on one thread, so results are bit-identical for any number
 // of threads.
@@ -24,46 +25,21 @@
 #include "aobest/cost/spring_work.hpp"
 #include "aobest/detail/thread_pool.hpp"
 #include "aobest/errors.hpp"
+#include "aobest/geometry/set_point_bounds.hpp"
 #include "aobest/models/impedance.hpp"
 #include "aobest/sampling/set_point_ramp.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aobest {
-
-/// The bounded set-point space (paper, Sec. III-B): a segment whose set point
-/// leaves it is invalid.
-struct SetPointBounds {
-    Vector3 min_position_m = Vector3::Constant(-std::numeric_limits<double>::infinity());
-    Vector3 max_position_m = Vector3::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Quaterniond reference_orientation = Eigen::Quaterniond::Identity();
-    double max_rotation_rad = std::numbers::pi;  ///< from the reference orientation, > 0
-
-    void validate() const {
-        for (int a = 0; a < 3; ++a) {
-            const std::string axis = "[" + std::to_string(a) + "]";
-            if (std::isnan(min_position_m[a])) detail::refuse("bounds.min_position_m" + axis, "nan", "is not a number");
-            if (!(max_position_m[a] > min_position_m[a]))
-                detail::refuse("bounds.max_position_m" + axis, detail::describe(max_position_m[a]),
-                               "must exceed bounds.min_position_m" + axis + " = " + detail::describe(min_position_m[a]));
-        }
-        require_finite_entries("bounds.reference_orientation", reference_orientation.coeffs());
-        require_positive("bounds.max_rotation_rad", max_rotation_rad);
-    }
-
-    [[nodiscard]] bool contains(const Pose& p) const {
-        return (p.position.array() >= min_position_m.array()).all() &&
-               (p.position.array() <= max_position_m.array()).all() &&
-               rotation_log(p.orientation * reference_orientation.conjugate()).norm() <= max_rotation_rad;
-    }
-};
 
 struct AssemblyParams {
     ImpedanceParams impedance;
@@ -88,11 +64,28 @@ public:
 
     class Workspace {
     public:
-        explicit Workspace(std::size_t threads) : pool_(std::make_unique<detail::ThreadPool>(threads)) {}
+        /// Particles on a pool of its own with `threads` threads (1: on the caller).
+        explicit Workspace(std::size_t threads)
+            : own_pool_(threads > 1 ? std::make_unique<detail::ThreadPool>(threads) : nullptr),
+              pool_(own_pool_.get()) {}
+        /// Particles on `shared` (a planner's pool), or on the caller when null.
+        explicit Workspace(detail::ThreadPool* shared) : pool_(shared) {}
+
+        [[nodiscard]] std::size_t threads() const noexcept { return pool_ != nullptr ? pool_->size() : 1; }
 
     private:
         friend class AssemblyDynamics;
-        std::unique_ptr<detail::ThreadPool> pool_;
+        template <class F>
+        void run(std::size_t tasks, F&& f) {
+            if (pool_ != nullptr) {
+                pool_->run(tasks, std::forward<F>(f));
+                return;
+            }
+            for (std::size_t t = 0; t < tasks; ++t) f(t);
+        }
+
+        std::unique_ptr<detail::ThreadPool> own_pool_;
+        detail::ThreadPool* pool_ = nullptr;
         std::vector<typename Engine::world_type> worlds_;
         std::size_t bodies_per_world_ = 0;
         std::vector<SetPoint> set_points_;   // per step of the current segment, knots included
@@ -109,7 +102,11 @@ public:
         require_positive("cost.time_rate", cost_.time_rate());
     }
 
+    /// A workspace whose particles run on `AssemblyParams::threads` threads.
     [[nodiscard]] Workspace make_workspace() const { return Workspace(params_.threads); }
+    /// A workspace whose particles run on `pool`, or on the caller when null
+    /// (models `PoolDynamics`: a planner's one pool serves every level).
+    [[nodiscard]] Workspace make_workspace(detail::ThreadPool* pool) const { return Workspace(pool); }
     [[nodiscard]] double time_step() const { return engine_.time_step(); }
     [[nodiscard]] double duration(const SetPointRamp& u) const { return u.duration_s; }
     [[nodiscard]] const Engine& engine() const noexcept { return engine_; }
@@ -130,6 +127,15 @@ public:
 
     SegmentOutcome propagate(const ParticleBelief& from, const SetPointRamp& control, ParticleBelief& to,
                              Workspace& ws) const {
+        return propagate(from, control, to, ws, SegmentLimits{});
+    }
+
+    /// As above, but stops the segment at the first step after which the
+    /// child breaks `limits` for certain (models `AbandoningDynamics`): more
+    /// particles removed than `limits.min_alive` allows, or a lower bound of
+    /// the segment cost at `limits.max_cost`.
+    SegmentOutcome propagate(const ParticleBelief& from, const SetPointRamp& control, ParticleBelief& to,
+                             Workspace& ws, const SegmentLimits& limits) const {
         require_finite_entries("control.end_twist", control.end_twist);
         const std::size_t steps = steps_of(control.duration_s);
         const std::size_t n = from.particle_count();
@@ -138,20 +144,30 @@ public:
         SegmentOutcome outcome;
         for (const SetPoint& sp : ws.set_points_) outcome.in_bounds = outcome.in_bounds && params_.bounds.contains(sp.pose);
         if (!outcome.in_bounds) return outcome;  // invalid: skip the physics
+        const std::size_t alive_at_start = from.alive_count();
+        if (alive_at_start < limits.min_alive) {
+            outcome.abandoned = true;
+            return outcome;
+        }
         ws.rates_.assign(n * steps, 0.0);
         ws.removed_at_.assign(n, steps + 1);
 
-        const std::size_t chunks = std::min(ws.pool_->size(), std::max<std::size_t>(n, 1));
+        const std::size_t chunks = std::min(ws.threads(), std::max<std::size_t>(n, 1));
         const std::size_t per_chunk = (n + chunks - 1) / std::max<std::size_t>(chunks, 1);
         ensure_worlds(ws, chunks, per_chunk);
-        ws.pool_->run(chunks, [&](std::size_t chunk) {
+        SegmentWatch watch(limits, alive_at_start, engine_.time_step(), cost_.time_rate());
+        ws.run(chunks, [&](std::size_t chunk) {
             const std::size_t first = chunk * per_chunk;
             const std::size_t last = std::min(n, first + per_chunk);
-            simulate_chunk(ws.worlds_[chunk], first, last, steps, ws, to);
+            simulate_chunk(ws.worlds_[chunk], first, last, steps, ws, to, watch);
         });
 
         for (std::size_t i = 0; i < n; ++i)
             if (from.particles[i].alive && !to.particles[i].alive) ++outcome.removed;
+        if (watch.abandoned()) {
+            outcome.abandoned = true;
+            return outcome;
+        }
         const double dt = engine_.time_step();
         for (std::size_t k = 0; k < steps; ++k) {
             double sum = 0.0;
@@ -207,8 +223,45 @@ private:
         return false;
     }
 
+    // Shared by the chunks of one segment: tells each of them when the child
+    // has become invalid for certain, so that all stop simulating it.
+    class SegmentWatch {
+    public:
+        SegmentWatch(const SegmentLimits& limits, std::size_t alive_at_start, double time_step_s, double time_rate)
+            : affordable_removals_(alive_at_start - limits.min_alive), max_cost_(limits.max_cost),
+              alive_at_start_(static_cast<double>(alive_at_start)), time_step_s_(time_step_s), time_rate_(time_rate) {}
+
+        void count_removals(std::size_t removed) {
+            if (removed == 0) return;
+            if (removed_.fetch_add(removed, std::memory_order_relaxed) + removed > affordable_removals_) abandon();
+        }
+
+        // Adds one step to a chunk's running cost. A chunk's rates divided by
+        // the particles alive at the start never exceed Eq. 5's mean (taken
+        // over all chunks' rates and over fewer particles), so the running
+        // cost is a lower bound of the segment's.
+        void add_step_cost(double& chunk_cost, double chunk_rate_sum) {
+            if (max_cost_ == std::numeric_limits<double>::infinity()) return;
+            chunk_cost += time_step_s_ * (time_rate_ + chunk_rate_sum / alive_at_start_);
+            if (chunk_cost >= max_cost_) abandon();
+        }
+
+        [[nodiscard]] bool abandoned() const { return abandoned_.load(std::memory_order_relaxed); }
+
+    private:
+        void abandon() { abandoned_.store(true, std::memory_order_relaxed); }
+
+        std::size_t affordable_removals_;
+        double max_cost_;
+        double alive_at_start_;
+        double time_step_s_;
+        double time_rate_;
+        std::atomic<std::size_t> removed_{0};
+        std::atomic<bool> abandoned_{false};
+    };
+
     void simulate_chunk(typename Engine::world_type& world, std::size_t first, std::size_t last, std::size_t steps,
-                        Workspace& ws, ParticleBelief& to) const {
+                        Workspace& ws, ParticleBelief& to, SegmentWatch& watch) const {
         const std::size_t capacity = ws.bodies_per_world_;
         for (std::size_t body = 0; body < capacity; ++body) {
             const std::size_t i = first + body;
@@ -216,22 +269,30 @@ private:
             world.set_enabled(body, active);
             if (active) world.reset_body(body, to.particles[i].pose, to.particles[i].twist);
         }
+        double chunk_cost = 0.0;
         for (std::size_t k = 0; k <= steps; ++k) {
             bool any_alive = false;
+            std::size_t removed = 0;
+            double rate_sum = 0.0;
             for (std::size_t i = first; i < last; ++i) {
                 Particle& p = to.particles[i];
                 if (!p.alive) continue;
                 const ImpedanceEvaluation e = impedance_.evaluate(p, ws.set_points_[k]);
                 if (!check_alive(p, i, k, e, ws)) {
                     world.set_enabled(i - first, false);
+                    ++removed;
                     continue;
                 }
                 any_alive = true;
                 if (k == steps) continue;  // the end knot is checked, not stepped
-                ws.rates_[i * steps + k] = cost_.particle_rate(e.sample);
+                const double rate = cost_.particle_rate(e.sample);
+                ws.rates_[i * steps + k] = rate;
+                rate_sum += rate;
                 world.apply_wrench(i - first, Impedance::body_wrench(e));
             }
-            if (k == steps || !any_alive) break;
+            watch.count_removals(removed);
+            if (k < steps) watch.add_step_cost(chunk_cost, rate_sum);
+            if (k == steps || !any_alive || watch.abandoned()) break;
             world.step();
             for (std::size_t i = first; i < last; ++i) {
                 Particle& p = to.particles[i];

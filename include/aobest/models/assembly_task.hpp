@@ -57,9 +57,12 @@ template <class Dynamics>
     if (task.sampler.dof != task.dof)
         detail::refuse("sampler.dof", std::string(to_string(task.sampler.dof)),
                        "differs from the task's dof " + std::string(to_string(task.dof)));
+    if (task.planner.directed_share > 0.0 && !task.assembly.bounds.finite())
+        detail::refuse("planner.directed_share", detail::describe(task.planner.directed_share),
+                       "needs finite bounds.min_position_m and bounds.max_position_m to draw targets in");
     dynamics.check_start(start);
     return AssemblyBest<Dynamics>(dynamics, ParticleGoalBall(task.goal),
-                                  PiecewiseLinearVelocity(task.sampler, dynamics.time_step()),
+                                  PiecewiseLinearVelocity(task.sampler, dynamics.time_step(), task.assembly.bounds),
                                   GridCellMap6(task.cell_size), std::move(start), task.planner,
                                   Rng::derive_seed(seed, 0xB357));
 }

@@ -26,9 +26,10 @@
 // keep the tree spreading; the guide pushes the cloud on once part of it
 // has found its way in.
 //
-// Parallel expansions (`batch_size`, `expansion_threads`): the parents and
-// controls of a batch are drawn in order, then integrated concurrently, then
-// checked and appended in order; see BestParams.
+// Parallel expansions (`batch_size`, `threads`): the parents and controls of
+// a batch are drawn in order, then integrated concurrently, then checked and
+// appended in order; see BestParams. With a batch of one, the threads
+// integrate the particles of each expansion instead.
 //
 // Standard EST is this planner with a one-particle belief (the nominal grasp).
 // All randomness comes from the planner's own Rng, drawn on the calling
@@ -71,15 +72,26 @@ struct BestParams {
     double goal_bias = 0.1;
     /// How many of the closest nodes the goal bias draws from, >= 1.
     std::size_t guide_nodes = 8;
+    /// Share of the expansions drawn as RRT does, in [0, 1): the node whose
+    /// projection is nearest a random target, with a control steered toward
+    /// it (needs a `SteeringSampler`). 0 draws every expansion as EST does.
+    double directed_share = 0.0;
     /// Expansions drawn together and integrated concurrently, >= 1. All
     /// parents of a batch are drawn before any of its children joins the
     /// tree, so the tree depends on the batch size (1: Algorithm 1 as
     /// written) but not on the threads.
     std::size_t batch_size = 1;
-    /// Threads that integrate a batch, counting the caller, >= 1. Each
-    /// expansion has its own workspace, whose dynamics may use threads too
-    /// (AssemblyParams::threads): set that to 1 when batching.
-    std::size_t expansion_threads = 1;
+    /// Threads B-EST integrates on, counting the caller, >= 1: the
+    /// expansions of a batch when batch_size > 1, else the particles of the
+    /// one expansion. One pool serves both levels (the dynamics takes it
+    /// through `PoolDynamics`), so they never nest; the tree does not depend
+    /// on it.
+    std::size_t threads = 1;
+    /// Tell the dynamics isValid's limits before integrating, so that it stops
+    /// a segment once the child is lost (`AbandoningDynamics`), and skip the
+    /// physics of a segment that ends past T_max. The tree is the same either
+    /// way; false simulates every segment to its end, as Algorithm 1 reads.
+    bool abandon_lost_segments = true;
 
     void validate() const {
         require_in_left_open("planner.min_surviving_fraction", min_surviving_fraction, 0.0, 1.0);
@@ -87,10 +99,29 @@ struct BestParams {
         if (!(goal_bias < 1.0))
             detail::refuse("planner.goal_bias", detail::describe(goal_bias), "must be < 1: the cells keep the tree complete");
         require_nonzero_count("planner.guide_nodes", guide_nodes);
+        require_non_negative("planner.directed_share", directed_share);
+        if (!(directed_share < 1.0))
+            detail::refuse("planner.directed_share", detail::describe(directed_share),
+                           "must be < 1: the cells keep the tree complete");
         require_nonzero_count("planner.batch_size", batch_size);
-        require_nonzero_count("planner.expansion_threads", expansion_threads);
+        require_nonzero_count("planner.threads", threads);
         require_positive("planner.max_plan_duration_s", max_plan_duration_s);
         require_positive("planner.cost_cells", cost_cells);
+    }
+};
+
+/// Where B-EST's expansions went: each tried expansion is counted once, as
+/// accepted or under the first isValid rule it broke.
+struct ExpansionStats {
+    std::size_t accepted = 0;
+    std::size_t out_of_bounds = 0;       ///< the set point left the bounds
+    std::size_t too_long = 0;            ///< the trajectory would pass T_max
+    std::size_t over_cost = 0;           ///< cost-to-come reached the AO-x bound
+    std::size_t too_few_survivors = 0;   ///< fewer particles than min_surviving_fraction
+    std::size_t abandoned = 0;           ///< of the last two, stopped early by the dynamics
+
+    [[nodiscard]] std::size_t tried() const noexcept {
+        return accepted + out_of_bounds + too_long + over_cost + too_few_survivors;
     }
 };
 
@@ -111,8 +142,13 @@ public:
           closest_(params.guide_nodes) {
         params.validate();
         batch_.resize(params.batch_size);
-        for (std::size_t k = 0; k < params.batch_size; ++k) workspaces_.push_back(dynamics_.make_workspace());
-        pool_ = std::make_unique<detail::ThreadPool>(std::min(params.expansion_threads, params.batch_size));
+        pool_ = std::make_unique<detail::ThreadPool>(params.threads);
+        for (std::size_t k = 0; k < params.batch_size; ++k) {
+            if constexpr (PoolDynamics<Dynamics>)
+                workspaces_.push_back(dynamics_.make_workspace(params.batch_size > 1 ? nullptr : pool_.get()));
+            else
+                workspaces_.push_back(dynamics_.make_workspace());
+        }
         if (start_.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
         restart();
     }
@@ -126,7 +162,7 @@ public:
         if (tree_.size() == 1 && cost_bound > 0.0 && goal_.contains(tree_[0].belief)) return extract(0, stop);
         while (!stop.reached(iterations_)) {
             stop.report(iterations_ + 1, tree_.size());
-            propagate_batch();
+            propagate_batch(cost_bound, min_alive);
             for (std::size_t k = 0; k < batch_.size(); ++k) {
                 if (k > 0 && stop.reached(iterations_)) return failure(stop);
                 Expansion& e = batch_[k];
@@ -166,6 +202,7 @@ public:
     }
 
     [[nodiscard]] std::size_t iterations() const noexcept { return iterations_; }
+    [[nodiscard]] const ExpansionStats& stats() const noexcept { return stats_; }
     [[nodiscard]] std::size_t node_count() const noexcept { return tree_.size(); }
     [[nodiscard]] const tree_type& tree() const noexcept { return tree_; }
     [[nodiscard]] const Cells& cells() const noexcept { return cells_; }
@@ -183,29 +220,79 @@ private:
     }
 
     void file(std::size_t node) {
-        cells_.insert(node, tree_[node].belief.projection(), tree_[node].cost);
+        const auto projection = tree_[node].belief.projection();
+        cells_.insert(node, projection, tree_[node].cost);
         if constexpr (GuidedGoal<Goal, belief_type>) closest_.offer(node, goal_.distance(tree_[node].belief));
+        if (params_.directed_share > 0.0) projections_.push_back(projection);
+    }
+
+    // sampleWeighted and sampleControl for one expansion: EST's cells (and
+    // the goal bias), or with `directed_share` RRT's nearest node to a random
+    // target and a control toward it.
+    void draw(std::size_t& parent, control_type& control) {
+        if constexpr (SteeringSampler<Sampler, belief_type, control_type>) {
+            if (params_.directed_share > 0.0 && rng_.uniform() < params_.directed_share) {
+                const auto target = sampler_.sample_target(rng_);
+                parent = nearest(target);
+                control = sampler_.steer(tree_[parent].belief, target, rng_);
+                return;
+            }
+        }
+        parent = sample_parent();
+        control = sampler_.sample(tree_[parent].belief, rng_);
+    }
+
+    // The node of least `distance` to `point` (the oldest among ties): a
+    // linear scan, cheap beside one segment of physics.
+    template <class Point>
+    [[nodiscard]] std::size_t nearest(const Point& point) const {
+        std::size_t best = 0;
+        double best_distance = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < projections_.size(); ++i) {
+            const double d = sampler_.distance(projections_[i], point);
+            if (d < best_distance) {
+                best_distance = d;
+                best = i;
+            }
+        }
+        return best;
     }
 
     // sampleWeighted and sampleControl for the whole batch, in order on the
     // calling thread, then integrate for each, concurrently: the batch
     // depends on the seed and the batch size only.
-    void propagate_batch() {
-        for (Expansion& e : batch_) {
-            e.parent = sample_parent();
-            e.control = sampler_.sample(tree_[e.parent].belief, rng_);
-        }
+    void propagate_batch(double cost_bound, std::size_t min_alive) {
+        for (Expansion& e : batch_) draw(e.parent, e.control);
         pool_->run(batch_.size(), [&](std::size_t k) {
             Expansion& e = batch_[k];
-            e.outcome = dynamics_.propagate(tree_[e.parent].belief, e.control, e.child, workspaces_[k]);
+            e.outcome = integrate(e.parent, e.control, e.child, workspaces_[k], cost_bound, min_alive);
         });
+    }
+
+    // integrate of Algorithm 1. With `abandon_lost_segments`, a segment past
+    // T_max is not simulated, and the dynamics learns the rest of isValid.
+    SegmentOutcome integrate(std::size_t parent, const control_type& u, belief_type& child,
+                             typename Dynamics::workspace_type& workspace, double cost_bound,
+                             std::size_t min_alive) const {
+        const auto& node = tree_[parent];
+        if constexpr (AbandoningDynamics<Dynamics>) {
+            if (params_.abandon_lost_segments) {
+                if (node.time_s + dynamics_.duration(u) > params_.max_plan_duration_s)
+                    return SegmentOutcome{.abandoned = true};
+                // A relative margin keeps rounding from abandoning a child
+                // that isValid would accept.
+                const double max_cost = cost_bound - node.cost + 1e-9 * cost_bound;
+                return dynamics_.propagate(node.belief, u, child, workspace, SegmentLimits{min_alive, max_cost});
+            }
+        }
+        return dynamics_.propagate(node.belief, u, child, workspace);
     }
 
     // integrate + isValid + append of Algorithm 1 for one control, on the
     // calling thread (the stop controls).
     std::optional<std::size_t> expand(std::size_t parent, const control_type& u, double cost_bound,
                                       std::size_t min_alive) {
-        const SegmentOutcome outcome = dynamics_.propagate(tree_[parent].belief, u, child_, workspaces_[0]);
+        const SegmentOutcome outcome = integrate(parent, u, child_, workspaces_[0], cost_bound, min_alive);
         return accept(parent, u, outcome, child_, cost_bound, min_alive);
     }
 
@@ -214,16 +301,24 @@ private:
     std::optional<std::size_t> accept(std::size_t parent, const control_type& u, const SegmentOutcome& outcome,
                                       const belief_type& child, double cost_bound, std::size_t min_alive) {
         ++iterations_;
-        const double cost = tree_[parent].cost + outcome.cost;
+        // isValid: inside the state space, T_max, the cost bound of AO-x,
+        // enough survivors. An abandoned child broke one of the last two.
+        if (!outcome.in_bounds) return reject(stats_.out_of_bounds);
         const double time = tree_[parent].time_s + dynamics_.duration(u);
-        // isValid: inside the state space, the cost bound of AO-x, enough
-        // survivors, T_max.
-        if (!outcome.in_bounds || !(cost < cost_bound) || child.alive_count() < min_alive ||
-            time > params_.max_plan_duration_s)
-            return std::nullopt;
+        if (time > params_.max_plan_duration_s) return reject(stats_.too_long);
+        if (outcome.abandoned) ++stats_.abandoned;
+        if (child.alive_count() < min_alive) return reject(stats_.too_few_survivors);
+        const double cost = tree_[parent].cost + outcome.cost;
+        if (outcome.abandoned || !(cost < cost_bound)) return reject(stats_.over_cost);
+        ++stats_.accepted;
         const std::size_t node = tree_.add(child, u, parent, cost, time);
         file(node);
         return node;
+    }
+
+    static std::optional<std::size_t> reject(std::size_t& counter) {
+        ++counter;
+        return std::nullopt;
     }
 
     plan_type failure(const Termination& stop) const {
@@ -237,6 +332,7 @@ private:
     void refile() {
         cells_.clear();
         closest_.clear();
+        projections_.clear();
         for (std::size_t i = 0; i < tree_.size(); ++i) file(i);
     }
 
@@ -277,7 +373,9 @@ private:
     tree_type tree_;
     belief_type child_;
     detail::ClosestNodes closest_;
+    std::vector<typename belief_type::projection_type> projections_;  // per node, for `nearest`
     std::size_t iterations_ = 0;
+    ExpansionStats stats_;
 };
 
 }  // namespace aobest

@@ -10,10 +10,18 @@
 // ParticleGoalBall). Durations are uniform over the whole numbers of time
 // steps in [min_duration_s, max_duration_s]. `stop_controls` gives the
 // ramp to rest and the hold that B-EST tries near the goal.
+//
+// Steering (models `SteeringSampler`, used by B-EST's directed expansions):
+// a target is a mean pose [position; rotation vector] drawn uniformly in the
+// set-point bounds over the free axes; `steer` ramps the set-point twist so
+// that the set point moves by the belief's offset from the target over a
+// randomly drawn duration (the trapezoid of the ramp), within the speed
+// limits. Distances weigh rotation by `steer_rotation_length_m`.
 
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/dof.hpp"
+#include "aobest/geometry/set_point_bounds.hpp"
 #include "aobest/sampling/random.hpp"
 #include "aobest/sampling/set_point_ramp.hpp"
 
@@ -32,6 +40,7 @@ struct PiecewiseLinearVelocityParams {
     double stop_probability = 0.2;         ///< in [0, 1]
     double stop_duration_s = 0.2;          ///< stop controls: ramp to rest over this, > 0
     double settle_duration_s = 0.3;        ///< stop controls: then hold still this long, >= 0
+    double steer_rotation_length_m = 0.05;  ///< steering distance: metres per radian, >= 0
     DofProjection dof = DofProjection::planar3;
 
     void validate(double time_step_s) const {
@@ -50,15 +59,19 @@ struct PiecewiseLinearVelocityParams {
             detail::refuse("sampler.stop_probability", detail::describe(stop_probability), "must be <= 1");
         require_positive("sampler.stop_duration_s", stop_duration_s);
         require_non_negative("sampler.settle_duration_s", settle_duration_s);
+        require_non_negative("sampler.steer_rotation_length_m", steer_rotation_length_m);
     }
 };
 
 class PiecewiseLinearVelocity {
 public:
-    PiecewiseLinearVelocity(const PiecewiseLinearVelocityParams& params, double time_step_s)
-        : params_(params), time_step_s_(time_step_s), free_(free_axes(params.dof)) {
+    /// `targets`: where `sample_target` draws (it needs finite position bounds).
+    PiecewiseLinearVelocity(const PiecewiseLinearVelocityParams& params, double time_step_s,
+                            const SetPointBounds& targets = {})
+        : params_(params), time_step_s_(time_step_s), free_(free_axes(params.dof)), targets_(targets) {
         require_positive("time_step_s", time_step_s);
         params.validate(time_step_s);
+        targets.validate();
         min_steps_ = static_cast<std::int64_t>(std::ceil(params.min_duration_s / time_step_s - 1e-9));
         min_steps_ = std::max<std::int64_t>(min_steps_, 1);
         max_steps_ = static_cast<std::int64_t>(std::floor(params.max_duration_s / time_step_s + 1e-9));
@@ -66,8 +79,7 @@ public:
 
     [[nodiscard]] SetPointRamp sample(const ParticleBelief& /*belief*/, Rng& rng) const {
         SetPointRamp u;
-        const auto span = static_cast<std::uint64_t>(max_steps_ - min_steps_ + 1);
-        u.duration_s = static_cast<double>(min_steps_ + static_cast<std::int64_t>(rng.below(span))) * time_step_s_;
+        u.duration_s = sample_duration(rng);
         if (rng.uniform() < params_.stop_probability) return u;
         sample_ball(u.end_twist, 0, params_.max_linear_speed_mps, rng);
         sample_ball(u.end_twist, 3, params_.max_angular_speed_radps, rng);
@@ -83,9 +95,61 @@ public:
         return out;
     }
 
+    /// A mean pose drawn uniformly in the target bounds over the free axes
+    /// (locked axes are not measured by `distance`). Refuses unbounded targets.
+    [[nodiscard]] Vector6 sample_target(Rng& rng) const {
+        if (!targets_.finite())
+            detail::refuse("bounds.min_position_m", "unbounded", "steering needs finite set-point bounds");
+        Vector6 target = Vector6::Zero();
+        for (int a = 0; a < 3; ++a)
+            if (free_[static_cast<std::size_t>(a)])
+                target[a] = rng.uniform(targets_.min_position_m[a], targets_.max_position_m[a]);
+        Twist rotation = Twist::Zero();
+        sample_ball(rotation, 3, targets_.max_rotation_rad, rng);
+        target.tail<3>() = rotation_log(rotation_exp(rotation.tail<3>()) * targets_.reference_orientation);
+        return target;
+    }
+
+    /// Weighted Euclidean distance over the free axes.
+    [[nodiscard]] double distance(const Vector6& a, const Vector6& b) const {
+        double d2 = 0.0;
+        for (int i = 0; i < 6; ++i) {
+            if (!free_[static_cast<std::size_t>(i)]) continue;
+            const double w = i < 3 ? 1.0 : params_.steer_rotation_length_m;
+            d2 += w * w * (a[i] - b[i]) * (a[i] - b[i]);
+        }
+        return std::sqrt(d2);
+    }
+
+    /// A ramp of random duration whose set point travels the belief's offset
+    /// from `target`: the end twist is 2 Δ / T − ẋ_d (the trapezoid), capped
+    /// at the speed limits.
+    [[nodiscard]] SetPointRamp steer(const ParticleBelief& belief, const Vector6& target, Rng& rng) const {
+        SetPointRamp u;
+        u.duration_s = sample_duration(rng);
+        const Vector6 offset = target - belief.projection();
+        for (int i = 0; i < 6; ++i)
+            u.end_twist[i] = free_[static_cast<std::size_t>(i)]
+                                 ? 2.0 * offset[i] / u.duration_s - belief.set_point.twist[i]
+                                 : 0.0;
+        cap_norm(u.end_twist, 0, params_.max_linear_speed_mps);
+        cap_norm(u.end_twist, 3, params_.max_angular_speed_radps);
+        return u;
+    }
+
     [[nodiscard]] const PiecewiseLinearVelocityParams& params() const noexcept { return params_; }
 
 private:
+    [[nodiscard]] double sample_duration(Rng& rng) const {
+        const auto span = static_cast<std::uint64_t>(max_steps_ - min_steps_ + 1);
+        return static_cast<double>(min_steps_ + static_cast<std::int64_t>(rng.below(span))) * time_step_s_;
+    }
+
+    static void cap_norm(Twist& twist, int first, double limit) {
+        const double norm = twist.segment<3>(first).norm();
+        if (norm > limit) twist.segment<3>(first) *= limit / norm;
+    }
+
     // Uniform in the ball of `radius` over the free axes among first..first+2,
     // by rejection from the enclosing cube.
     void sample_ball(Twist& twist, int first, double radius, Rng& rng) const {
@@ -106,6 +170,7 @@ private:
     PiecewiseLinearVelocityParams params_;
     double time_step_s_;
     AxisMask free_;
+    SetPointBounds targets_;
     std::int64_t min_steps_ = 1;
     std::int64_t max_steps_ = 1;
 };

@@ -51,6 +51,43 @@ TEST_CASE("the shipped scene files load") {
     CHECK(load_scene_file(shipped("peg-5d")).task.dof == DofProjection::spatial5);
 }
 
+TEST_CASE("the wide Peg scenes are the strict ones with a 20 mm peg in a 21 mm hole, nothing else changed") {
+    for (const char* dof : {"3d", "5d"}) {
+        CAPTURE(dof);
+        const SceneFile strict = load_scene_file(shipped(std::string("peg-") + dof));
+        const SceneFile wide = load_scene_file(shipped(std::string("peg-") + dof + "-wide"));
+        CHECK(wide.task.name == std::string("peg-") + dof + "-wide");
+        CHECK(wide.part[0].half_extents.isApprox(Vector3(0.01, 0.01, 0.025)));
+        CHECK(strict.part[0].half_extents.isApprox(Vector3(0.005, 0.005, 0.025)));
+        // The hole: the inner faces of the x walls, and of the y walls in 5D.
+        auto inner_face = [](const Box& wall, int axis) {
+            return std::abs(wall.pose.position[axis]) - wall.half_extents[axis];
+        };
+        CHECK(inner_face(wide.environment[0], 0) == doctest::Approx(0.0105));
+        CHECK(inner_face(wide.environment[2], 1) == doctest::Approx(0.0105));
+        CHECK(inner_face(strict.environment[0], 0) == doctest::Approx(0.00525));
+        CHECK(wide.task.goal.goal.position == strict.task.goal.goal.position);
+        CHECK(wide.task.noise.translation_sigma_m == strict.task.noise.translation_sigma_m);
+        CHECK(wide.part_mass_kg == strict.part_mass_kg);
+        CHECK(wide.time_step_s == strict.time_step_s);
+    }
+}
+
+TEST_CASE("planning may integrate at a coarser step than the scene's, a whole multiple of it") {
+    CHECK(load_scene_file(shipped("peg-3d")).plan_time_step_s == 0.001);
+    std::string text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"time_step_s\": 0.002}\n");
+    CHECK(refusal(text) == "no error");
+    CHECK(read_scene(json::parse(text, "bad.json"), "bad.json").plan_time_step_s == 0.002);
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"time_step_s\": 0.0015}\n");
+    CHECK(refusal(text) == "aobest: planner.time_step_s: value 0.0015 must be a whole multiple of time_step_s = "
+                           "0.001, so that plans can be executed at it (bad.json:7)");
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"time_step_s\": 0.0005}\n");
+    CHECK(refusal(text).find("planner.time_step_s: value 5e-04 must be a whole multiple") != std::string::npos);
+}
+
 TEST_CASE("toy-peg.json is the built-in toy peg: the same seed plans the same bits") {
     const SceneFile file = load_scene_file(shipped("toy-peg"));
     const AnalyticDynamics from_file(analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task.assembly);

@@ -130,6 +130,27 @@ TEST_CASE("results do not depend on the number of threads") {
     CHECK(std::memcmp(&c1, &c2, sizeof c1) == 0);
 }
 
+TEST_CASE("a workspace runs its particles on a pool it is given, or on the caller alone") {
+    const AnalyticDynamics dynamics = peg_dynamics(-0.06, 2);
+    detail::ThreadPool pool(3);
+    CHECK(dynamics.make_workspace().threads() == 2);
+    CHECK(dynamics.make_workspace(&pool).threads() == 3);
+    CHECK(dynamics.make_workspace(nullptr).threads() == 1);
+    const ParticleBelief start = noisy_start(7, -0.02);
+    Twist v = Twist::Zero();
+    v[2] = -0.05;
+    const SetPointRamp down{v, 0.3};
+    auto own = dynamics.make_workspace();
+    auto shared = dynamics.make_workspace(&pool);
+    auto alone = dynamics.make_workspace(nullptr);
+    ParticleBelief a, b, c;
+    (void)dynamics.propagate(start, down, a, own);
+    (void)dynamics.propagate(start, down, b, shared);
+    (void)dynamics.propagate(start, down, c, alone);
+    CHECK(bitwise_equal(a, b));
+    CHECK(bitwise_equal(a, c));
+}
+
 TEST_CASE("durations must be whole time steps, set points must stay in bounds") {
     AssemblyParams params;
     params.bounds.max_position_m = Vector3(0.01, 1.0, 1.0);

@@ -54,8 +54,9 @@ TEST_CASE("a plan replays to its stored beliefs bit for bit") {
 }
 
 TEST_CASE("the plan does not depend on the number of threads") {
-    const FreeSpaceTask one(1);
-    const FreeSpaceTask two(2);
+    const FreeSpaceTask one;
+    FreeSpaceTask two;
+    two.task.planner.threads = 2;
     auto a = one.planner(5, 6);
     auto b = two.planner(5, 6);
     Termination sa = Termination::after_iterations(20000), sb = sa;
@@ -70,7 +71,7 @@ TEST_CASE("batched expansions give the same tree and plan with 1 and with 3 expa
     FreeSpaceTask batched;
     batched.task.planner.batch_size = 4;
     auto serial = batched.planner(7);
-    batched.task.planner.expansion_threads = 3;
+    batched.task.planner.threads = 3;
     auto parallel = batched.planner(7);
     Termination sa = Termination::after_iterations(20000), sb = sa;
     const auto pa = serial.plan(sa);
@@ -91,7 +92,7 @@ TEST_CASE("batched expansions give the same tree and plan with 1 and with 3 expa
 TEST_CASE("an iteration budget is met exactly with batched expansions") {
     FreeSpaceTask batched;
     batched.task.planner.batch_size = 4;
-    batched.task.planner.expansion_threads = 2;
+    batched.task.planner.threads = 2;
     auto planner = batched.planner(2);
     Termination stop = Termination::after_iterations(10);
     const auto plan = planner.plan(stop, 1e-9);  // a bound nothing meets: no early goal

@@ -1,0 +1,164 @@
+// B-EST's isValid rules and its refinements, each seen at work on the toy
+// peg (real contact, so particles do break the wrench limit there).
+
+#include "support/analytic_fixtures.hpp"
+#include "support/same_plan.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+using namespace aobest;
+using namespace aobest::test;
+
+namespace {
+
+struct ToyPegPlanner {
+    analytic::ToyPeg toy = analytic::toy_peg();
+    AnalyticDynamics dynamics{analytic::PlanarBoxEngine(toy.scene), toy.task.assembly};
+
+    [[nodiscard]] AssemblyBest<AnalyticDynamics> planner(std::uint64_t seed, std::size_t particles = 6) const {
+        return make_best(dynamics, toy.task, toy.task.start_belief(particles, seed), seed);
+    }
+};
+
+template <class Planner>
+void require_same_tree(const Planner& a, const Planner& b) {
+    REQUIRE(a.node_count() == b.node_count());
+    for (std::size_t i = 0; i < a.node_count(); ++i) {
+        REQUIRE(bitwise_equal(a.tree()[i].belief, b.tree()[i].belief));
+        REQUIRE(same_bits(a.tree()[i].cost, b.tree()[i].cost));
+    }
+}
+
+}  // namespace
+
+TEST_CASE("a child that lost a particle is rejected, and never joins the tree") {
+    const ToyPegPlanner toy;
+    auto planner = toy.planner(3);
+    Termination stop = Termination::after_iterations(1500);
+    (void)planner.plan(stop);
+    const ExpansionStats& stats = planner.stats();
+    CHECK(stats.too_few_survivors > 0);
+    CHECK(stats.tried() == planner.iterations());
+    CHECK(stats.accepted + 1 == planner.node_count());
+    for (const auto& node : planner.tree().nodes()) CHECK(node.belief.alive_count() == 6);
+}
+
+TEST_CASE("abandoning lost segments changes the physics spent, not the tree") {
+    ToyPegPlanner toy;
+    auto abandoning = toy.planner(5);
+    toy.toy.task.planner.abandon_lost_segments = false;
+    auto complete = toy.planner(5);
+    for (const double bound : {std::numeric_limits<double>::infinity(), 0.05}) {
+        Termination sa = Termination::after_iterations(abandoning.iterations() + 1200), sb = sa;
+        const auto pa = abandoning.plan(sa, bound);
+        const auto pb = complete.plan(sb, bound);
+        CHECK(pa.solved() == pb.solved());
+        if (pa.solved()) CHECK(same_plan(pa, pb));
+        require_same_tree(abandoning, complete);
+    }
+    CHECK(abandoning.stats().abandoned > 0);
+    CHECK(complete.stats().abandoned == 0);
+    // A child over the cost bound that would also lose a particle may be
+    // abandoned for either reason first: only the rejections add up alike.
+    auto rejected = [](const ExpansionStats& s) { return s.too_few_survivors + s.over_cost + s.too_long; };
+    CHECK(rejected(abandoning.stats()) == rejected(complete.stats()));
+    CHECK(abandoning.stats().accepted == complete.stats().accepted);
+}
+
+TEST_CASE("the dynamics abandons a segment as soon as too few particles are left") {
+    const ToyPegPlanner toy;
+    const ParticleBelief start = toy.toy.task.start_belief(6, 2);
+    // Straight down at speed onto the block beside the hole: the particles
+    // over the top face break the force limit, one by one.
+    ParticleBelief beside = start;
+    for (auto& p : beside.particles) p.pose.position.x() += 0.012;
+    beside.set_point.pose.position.x() += 0.012;
+    SetPointRamp dive;
+    dive.end_twist[2] = -0.1;
+    dive.duration_s = 1.0;  // the set point ends 50 mm lower, 35 mm into the block
+    auto ws = toy.dynamics.make_workspace();
+    ParticleBelief full, cut;
+    const SegmentOutcome complete = toy.dynamics.propagate(beside, dive, full, ws);
+    REQUIRE(complete.removed > 0);
+    CHECK_FALSE(complete.abandoned);
+    const SegmentOutcome early = toy.dynamics.propagate(beside, dive, cut, ws, SegmentLimits{.min_alive = 6});
+    CHECK(early.abandoned);
+    CHECK(early.removed >= 1);
+    CHECK(early.cost < complete.cost);  // it stopped simulating
+    // Limits the child meets change nothing, bit for bit.
+    ParticleBelief same;
+    const SegmentOutcome kept =
+        toy.dynamics.propagate(beside, dive, same, ws, SegmentLimits{.min_alive = full.alive_count()});
+    CHECK_FALSE(kept.abandoned);
+    CHECK(bitwise_equal(same, full));
+    CHECK(same_bits(kept.cost, complete.cost));
+    // A cost budget below the segment's cost abandons it too.
+    const SegmentOutcome costly =
+        toy.dynamics.propagate(beside, dive, cut, ws, SegmentLimits{.max_cost = 0.5 * complete.cost});
+    CHECK(costly.abandoned);
+}
+
+TEST_CASE("a trajectory longer than T_max is rejected, with or without its physics") {
+    for (const bool abandon : {true, false}) {
+        CAPTURE(abandon);
+        FreeSpaceTask fs;
+        fs.task.planner.max_plan_duration_s = 0.6;
+        fs.task.planner.abandon_lost_segments = abandon;
+        auto planner = fs.planner(2);
+        Termination stop = Termination::after_iterations(600);
+        CHECK_FALSE(planner.plan(stop).solved());  // the goal is further than 0.6 s
+        CHECK(planner.stats().too_long > 0);
+        for (const auto& node : planner.tree().nodes()) CHECK(node.time_s <= 0.6);
+    }
+}
+
+TEST_CASE("the goal bias draws its parents from the closest nodes") {
+    // With a bias near 1, almost every parent is one of the few closest
+    // nodes: the tree grows down a narrow front toward the goal, and its
+    // nodes get closer to the goal than the cells alone bring them.
+    auto closest_after = [](double bias) {
+        FreeSpaceTask fs;
+        fs.task.planner.goal_bias = bias;
+        fs.task.planner.guide_nodes = 2;
+        auto planner = fs.planner(9);
+        Termination stop = Termination::after_iterations(150);
+        REQUIRE_FALSE(planner.plan(stop).solved());
+        const ParticleGoalBall goal(fs.task.goal);
+        double closest = std::numeric_limits<double>::infinity();
+        std::size_t depth = 0;
+        for (std::size_t i = 0; i < planner.node_count(); ++i) {
+            closest = std::min(closest, goal.distance(planner.tree()[i].belief));
+            depth = std::max(depth, planner.tree().path_to(i).size());
+        }
+        return std::pair{closest, depth};
+    };
+    const auto [unbiased_distance, unbiased_depth] = closest_after(0.0);
+    const auto [biased_distance, biased_depth] = closest_after(0.9);
+    CHECK(biased_distance < unbiased_distance);
+    CHECK(biased_depth > unbiased_depth);
+}
+
+TEST_CASE("near the goal B-EST tries the stop controls") {
+    FreeSpaceTask fs;
+    // A hold longer than any sampled duration (<= 0.3 s) marks the stop controls.
+    fs.task.sampler.settle_duration_s = 0.37;
+    auto planner = fs.planner(1);
+    Termination stop = Termination::after_iterations(20000);
+    REQUIRE(planner.plan(stop).solved());
+    const ParticleGoalBall goal(fs.task.goal);
+    const PiecewiseLinearVelocity sampler(fs.task.sampler, fs.dynamics.time_step());
+    const auto& nodes = planner.tree().nodes();
+    std::size_t holds = 0;
+    for (const auto& node : nodes) {
+        if (node.parent == nodes.front().parent || !same_bits(node.control.duration_s, 0.37)) continue;
+        ++holds;
+        // hold <- ramp to rest <- a node near the goal
+        const auto& ramp = nodes[node.parent];
+        const auto halt = sampler.stop_controls(ramp.belief);
+        CHECK(same_controls({ramp.control, node.control}, halt));
+        CHECK(goal.near(nodes[ramp.parent].belief));
+    }
+    CHECK(holds > 0);
+}
