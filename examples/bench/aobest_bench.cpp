@@ -29,6 +29,9 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
                         a plan made in one engine, run in another
   --scene-file PATH     plan the scene in a scene file (docs/scene-files.md) instead
   --planner KIND        est | best | ao-best (default best); est = one nominal particle
+  --config NAME         default | paper (default: default): paper plans with the paper's
+                        Algorithm 1 as written (parents through the cells only, random
+                        controls only, one expansion at a time)
   --particles N         particles of B-EST and AO-B-EST (default 10)
   --plan-time-step S    integrate planning at S seconds, a whole multiple of the scene's step;
                         the plans are still rolled out at the scene's step (default: the scene
@@ -72,7 +75,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const std::s
     JsonWriter json(file);
     json.begin_object();
     json.field("scene", runner.scene).field("backend", runner.backend).field("eval_backend", eval_backend);
-    json.field("planner", to_string(options.planner));
+    json.field("planner", to_string(options.planner)).field("config", options.algorithm1 ? "paper" : "default");
     json.field("plan_time_step_s", runner.plan_time_step_s).field("time_step_s", runner.time_step_s);
     json.field("particles", options.planner == PlannerKind::est ? std::size_t{1} : options.particles);
     json.field("time_budget_s", options.time_s).field("max_expansions", options.iterations);
@@ -109,7 +112,8 @@ void write_json(const std::string& path, const SceneRunner& runner, const std::s
 
 int run(int argc, char** argv) {
     const Arguments args(argc, argv,
-                         {"--scene", "--scene-file", "--backend", "--eval-backend", "--planner", "--particles", "--plan-time-step",
+                         {"--scene", "--scene-file", "--backend", "--eval-backend", "--planner", "--config", "--particles",
+                          "--plan-time-step",
                           "--time", "--max-expansions", "--queries", "--rollouts",
                           "--seed", "--threads", "--batch", "--held-out", "--held-out-min", "--tree", "--cost-at", "--json"},
                          {"--list", "--help"});
@@ -141,6 +145,12 @@ int run(int argc, char** argv) {
     const std::uint64_t seed = args.count("--seed", 1);
     const std::size_t threads = args.count("--threads", 1, 1);
     options.batch_size = args.count("--batch", 1, 1);
+    const std::string config = args.text("--config", "default");
+    if (config != "default" && config != "paper")
+        throw UsageError("--config: value '" + config + "' is not one of default, paper");
+    options.algorithm1 = config == "paper";
+    if (options.algorithm1 && options.batch_size > 1)
+        throw UsageError("--config paper: plans one expansion at a time; drop --batch");
     options.threads = threads;
     const std::vector<double> checkpoints = args.positive_list("--cost-at");
     const std::string scene = args.text("--scene", "toy-peg");

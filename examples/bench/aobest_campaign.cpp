@@ -101,6 +101,8 @@ CampaignSpec convergence_campaign(const Scale& scale) {
     CampaignSpec c = campaign_named("convergence", scale.quick ? 3.0 : 420.0);
     const std::size_t queries = scale.queries > 0 ? scale.queries : (scale.quick ? 2 : 100);
     for (const std::string scene : paper_benchmarks) c.groups.push_back(group_of(scene, PlannerKind::ao_best, 10, queries));
+    // Peg under the other reading of the tolerance, beside the strict one.
+    for (const std::string scene : wide_peg_scenes) c.groups.push_back(group_of(scene, PlannerKind::ao_best, 10, queries));
     return c;
 }
 

@@ -50,6 +50,8 @@ struct QueryOptions {
     std::size_t iterations = 0;
     std::size_t rollouts = 0;    ///< Monte-Carlo evaluation per plan; 0 = none
     bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart
+    /// plan with the paper's Algorithm 1 as written (`algorithm1`)
+    bool algorithm1 = false;
     std::size_t batch_size = 1;         ///< BestParams::batch_size
     /// BestParams::threads; 0 = the scene's AssemblyParams::threads (which
     /// the rollouts use)
@@ -97,6 +99,7 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     AssemblyTask planning = task;
     planning.planner.batch_size = options.batch_size;
     planning.planner.threads = options.threads > 0 ? options.threads : task.assembly.threads;
+    if (options.algorithm1) planning.planner = algorithm1(planning.planner);
     auto planner = make_best(dynamics, planning, task.start_belief(options.particles, seed, nominal), seed);
     Termination stop(options.time_s, options.iterations > 0 ? options.iterations : Termination::unlimited_iterations);
     if (progress) stop.on_progress(progress, 0.2);

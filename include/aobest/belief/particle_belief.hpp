@@ -12,6 +12,7 @@
 
 #include "aobest/geometry/pose.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <vector>
@@ -74,6 +75,21 @@ public:
         Eigen::Quaterniond mean;
         mean.coeffs() = q_sum.normalized();
         return {(position / static_cast<double>(n)).eval(), mean};
+    }
+
+    /// RMS distance of the alive particles' positions from their mean (m):
+    /// the grasp spread that contact has not yet collapsed (models
+    /// `SpreadBelief`).
+    [[nodiscard]] double spread() const {
+        const Vector3 mean = mean_pose().position;
+        double sum = 0.0;
+        std::size_t n = 0;
+        for (const auto& p : particles) {
+            if (!p.alive) continue;
+            sum += (p.pose.position - mean).squaredNorm();
+            ++n;
+        }
+        return n > 0 ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
     }
 
     [[nodiscard]] projection_type projection() const {

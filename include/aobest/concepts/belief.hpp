@@ -23,4 +23,12 @@ concept Belief = std::copyable<B> && requires(const B& belief) {
     { belief.projection() } -> std::convertible_to<typename B::projection_type>;
 };
 
+/// Refinement `SpreadBelief`: `spread()` >= 0 measures how far the belief's
+/// hypotheses lie apart (for particles: the RMS distance of their positions
+/// from the mean, m); a pure function of the value, 0 for one hypothesis.
+template <class B>
+concept SpreadBelief = Belief<B> && requires(const B& belief) {
+    { belief.spread() } -> std::convertible_to<double>;
+};
+
 }  // namespace aobest

@@ -30,4 +30,16 @@ concept CellMap = requires(M& map, const M& const_map, const Point& point, doubl
     { const_map.cell_count() } -> std::convertible_to<std::size_t>;
 };
 
+/// Refinement `SpreadCellMap`: the map can also key a node by the spread of
+/// its belief (`insert(node, point, cost, spread)`, spread >= 0), an axis that
+/// `set_spread_cell_size(size)` turns on (> 0) or off (0), like the cost
+/// axis. Two beliefs with the same mean but one localised by contact and one
+/// not then fall into different cells, so EST's preference for sparse cells
+/// also rewards localisation.
+template <class M, class Point>
+concept SpreadCellMap = CellMap<M, Point> && requires(M& map, const Point& point, double value, std::size_t node) {
+    { map.insert(node, point, value, value) } -> std::same_as<void>;
+    { map.set_spread_cell_size(value) } -> std::same_as<void>;
+};
+
 }  // namespace aobest

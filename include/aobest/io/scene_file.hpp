@@ -307,6 +307,7 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
     double cell_position = 0.005, cell_rotation = 0.1;
     cells.number("position_m", cell_position);
     cells.number("rotation_rad", cell_rotation);
+    cells.number("spread_m", task.planner.spread_cell);
     cells.finish();
     const AxisMask free = free_axes(task.dof);
     for (int a = 0; a < 6; ++a)

@@ -26,6 +26,16 @@
 // keep the tree spreading; the guide pushes the cloud on once part of it
 // has found its way in.
 //
+// A third, off by default (`directed_share`): with a `SteeringSampler`, a
+// share of the expansions is drawn as RRT draws them (LaValle 1998): the node
+// whose projection is nearest a random target, steered toward it.
+//
+// A fourth, off by default (`spread_cell`): cells keyed by the belief's
+// spread as well, so that a belief localised by contact does not share its
+// cell with an unlocalised one of the same mean.
+//
+// `algorithm1(params)` switches them all off: the paper's Algorithm 1.
+//
 // Parallel expansions (`batch_size`, `threads`): the parents and controls of
 // a batch are drawn in order, then integrated concurrently, then checked and
 // appended in order; see BestParams. With a batch of one, the threads
@@ -70,8 +80,15 @@ struct BestParams {
     double cost_cells = 8.0;
     /// Share of the parents drawn from the nodes closest to the goal, in [0, 1).
     double goal_bias = 0.1;
+    /// Expand each new node near the goal with the stop controls too (needs an
+    /// `ApproachableGoal` and a `StoppingSampler`).
+    bool stop_near_goal = true;
     /// How many of the closest nodes the goal bias draws from, >= 1.
     std::size_t guide_nodes = 8;
+    /// Edge of the cells along the belief's spread (`SpreadBelief`,
+    /// `SpreadCellMap`), > 0 in the belief's units (m for particles), or 0
+    /// for cells over the projection (and cost) alone, as in the paper.
+    double spread_cell = 0.0;
     /// Share of the expansions drawn as RRT does, in [0, 1): the node whose
     /// projection is nearest a random target, with a control steered toward
     /// it (needs a `SteeringSampler`). 0 draws every expansion as EST does.
@@ -99,6 +116,7 @@ struct BestParams {
         if (!(goal_bias < 1.0))
             detail::refuse("planner.goal_bias", detail::describe(goal_bias), "must be < 1: the cells keep the tree complete");
         require_nonzero_count("planner.guide_nodes", guide_nodes);
+        require_non_negative("planner.spread_cell", spread_cell);
         require_non_negative("planner.directed_share", directed_share);
         if (!(directed_share < 1.0))
             detail::refuse("planner.directed_share", detail::describe(directed_share),
@@ -125,6 +143,19 @@ struct ExpansionStats {
     }
 };
 
+/// The paper's Algorithm 1 as written, from `params`: parents through the
+/// cells only, random controls only, one expansion at a time. The isValid
+/// limits (survivors, T_max, cost bound) are kept; threads and abandoning
+/// lost segments do not change the tree and are kept too.
+[[nodiscard]] inline BestParams algorithm1(BestParams params) {
+    params.goal_bias = 0.0;
+    params.stop_near_goal = false;
+    params.spread_cell = 0.0;
+    params.directed_share = 0.0;
+    params.batch_size = 1;
+    return params;
+}
+
 template <DynamicsBackend Dynamics, GoalRegion<typename Dynamics::belief_type> Goal,
           ControlSampler<typename Dynamics::belief_type, typename Dynamics::control_type> Sampler,
           CellMap<typename Dynamics::belief_type::projection_type> Cells>
@@ -141,6 +172,8 @@ public:
           cells_(std::move(cells)), params_(params), rng_(seed), start_(std::move(start)),
           closest_(params.guide_nodes) {
         params.validate();
+        if constexpr (SpreadCellMap<Cells, typename belief_type::projection_type>)
+            cells_.set_spread_cell_size(params.spread_cell);
         batch_.resize(params.batch_size);
         pool_ = std::make_unique<detail::ThreadPool>(params.threads);
         for (std::size_t k = 0; k < params.batch_size; ++k) {
@@ -171,7 +204,7 @@ public:
                 if (goal_.contains(tree_[*node].belief)) return extract(*node, stop);
                 if constexpr (ApproachableGoal<Goal, belief_type> &&
                               StoppingSampler<Sampler, belief_type, control_type>) {
-                    if (!goal_.near(tree_[*node].belief)) continue;
+                    if (!params_.stop_near_goal || !goal_.near(tree_[*node].belief)) continue;
                     std::optional<std::size_t> last = node;
                     for (const control_type& halt : sampler_.stop_controls(tree_[*node].belief)) {
                         if (stop.reached(iterations_)) return failure(stop);
@@ -221,7 +254,14 @@ private:
 
     void file(std::size_t node) {
         const auto projection = tree_[node].belief.projection();
-        cells_.insert(node, projection, tree_[node].cost);
+        if constexpr (SpreadBelief<belief_type> && SpreadCellMap<Cells, typename belief_type::projection_type>) {
+            if (params_.spread_cell > 0.0)
+                cells_.insert(node, projection, tree_[node].cost, tree_[node].belief.spread());
+            else
+                cells_.insert(node, projection, tree_[node].cost);
+        } else {
+            cells_.insert(node, projection, tree_[node].cost);
+        }
         if constexpr (GuidedGoal<Goal, belief_type>) closest_.offer(node, goal_.distance(tree_[node].belief));
         if (params_.directed_share > 0.0) projections_.push_back(projection);
     }

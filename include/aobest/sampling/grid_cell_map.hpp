@@ -38,8 +38,12 @@ public:
         }
     }
 
-    void insert(std::size_t node, const point_type& point, double cost) {
-        const Key key = key_of(point, cost);
+    void insert(std::size_t node, const point_type& point, double cost) { insert(node, point, cost, 0.0); }
+
+    /// Also keyed by the belief's spread when the spread axis is on (models
+    /// `SpreadCellMap`).
+    void insert(std::size_t node, const point_type& point, double cost, double spread) {
+        const Key key = key_of(point, cost, spread);
         const auto [it, inserted] = index_.try_emplace(key, cells_.size());
         if (inserted) cells_.emplace_back();
         cells_[it->second].push_back(node);
@@ -64,12 +68,18 @@ public:
         cost_cell_size_ = size;
     }
 
+    /// 0 switches the spread axis off; > 0 switches it on with that cell size.
+    void set_spread_cell_size(double size) {
+        require_non_negative("spread_cell_size", size);
+        spread_cell_size_ = size;
+    }
+
     [[nodiscard]] std::size_t node_count() const noexcept { return nodes_; }
     [[nodiscard]] std::size_t cell_count() const noexcept { return cells_.size(); }
     [[nodiscard]] const point_type& cell_size() const noexcept { return cell_size_; }
 
 private:
-    using Key = std::array<std::int64_t, Dim + 1>;
+    using Key = std::array<std::int64_t, Dim + 2>;  // the point's axes, cost, spread
 
     struct KeyHash {
         std::size_t operator()(const Key& key) const noexcept {
@@ -87,15 +97,17 @@ private:
         return static_cast<std::int64_t>(std::floor(std::clamp(value / size, -limit, limit)));
     }
 
-    [[nodiscard]] Key key_of(const point_type& point, double cost) const {
+    [[nodiscard]] Key key_of(const point_type& point, double cost, double spread) const {
         Key key{};
         for (int i = 0; i < Dim; ++i) key[static_cast<std::size_t>(i)] = bucket(point[i], cell_size_[i]);
         key[Dim] = cost_cell_size_ > 0.0 ? bucket(cost, cost_cell_size_) : 0;
+        key[Dim + 1] = spread_cell_size_ > 0.0 ? bucket(spread, spread_cell_size_) : 0;
         return key;
     }
 
     point_type cell_size_;
     double cost_cell_size_ = 0.0;
+    double spread_cell_size_ = 0.0;
     std::unordered_map<Key, std::size_t, KeyHash> index_;
     std::vector<std::vector<std::size_t>> cells_;
     std::size_t nodes_ = 0;

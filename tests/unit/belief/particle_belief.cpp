@@ -25,6 +25,11 @@ TEST_CASE("the projection is the mean pose of the alive particles") {
     CHECK(x[4] == doctest::Approx(0.2));  // rotations about one axis average exactly
     CHECK(b.alive_count() == 2);
     CHECK(b.particle_count() == 3);
+    // The spread: RMS distance of the alive positions from their mean.
+    CHECK(b.spread() == doctest::Approx(std::sqrt(0.01 * 0.01 + 0.01 * 0.01)));
+    ParticleBelief one;
+    one.particles.push_back(b.particles[0]);
+    CHECK(one.spread() == 0.0);
 }
 
 TEST_CASE("start particles carry Gaussian grasp errors of the given sigma on the free axes only") {

@@ -162,3 +162,17 @@ TEST_CASE("near the goal B-EST tries the stop controls") {
     }
     CHECK(holds > 0);
 }
+
+TEST_CASE("Algorithm 1 as written tries no stop controls and still reaches the goal") {
+    FreeSpaceTask fs;
+    fs.task.sampler.settle_duration_s = 0.37;  // marks the stop controls, as above
+    fs.task.planner = algorithm1(fs.task.planner);
+    CHECK(fs.task.planner.goal_bias == 0.0);
+    CHECK(fs.task.planner.batch_size == 1);
+    auto planner = fs.planner(1);
+    Termination stop = Termination::after_iterations(40000);
+    const auto plan = planner.plan(stop);
+    REQUIRE(plan.solved());
+    CHECK(ParticleGoalBall(fs.task.goal).contains(plan.beliefs.back()));
+    for (const auto& node : planner.tree().nodes()) CHECK_FALSE(same_bits(node.control.duration_s, 0.37));
+}

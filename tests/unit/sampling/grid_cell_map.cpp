@@ -63,3 +63,17 @@ TEST_CASE("bad cell sizes are refused with the axis named") {
     CHECK_THROWS_WITH_AS(Map(Map::point_type(1.0, 0.0)), doctest::Contains("cell_size[1]"), InvalidInput);
     CHECK_THROWS_WITH_AS(Map(Map::point_type(std::nan(""), 1.0)), doctest::Contains("cell_size[0]"), InvalidInput);
 }
+
+TEST_CASE("the spread axis, when on, separates beliefs of the same mean that differ in spread") {
+    Map map(Map::point_type(0.1, 0.1));
+    map.insert(0, {0.5, 0.5}, 0.0, 0.0004);
+    map.insert(1, {0.5, 0.5}, 0.0, 0.0042);
+    CHECK(map.cell_count() == 1);  // off by default: the paper's cells
+    map.clear();
+    map.set_spread_cell_size(0.001);
+    map.insert(0, {0.5, 0.5}, 0.0, 0.0004);
+    map.insert(1, {0.5, 0.5}, 0.0, 0.0042);
+    map.insert(2, {0.5, 0.5}, 0.0, 0.0046);
+    CHECK(map.cell_count() == 2);
+    CHECK_THROWS_WITH_AS(map.set_spread_cell_size(-1.0), doctest::Contains("spread_cell_size"), InvalidInput);
+}
