@@ -85,6 +85,18 @@ if(TARGET aobest-bench)
         COMMAND aobest-bench --scene toy-peg --planner best --held-out 20 --queries 2 --time 5 --rollouts 20)
     set_tests_properties(harness.held_out_check PROPERTIES
         PASS_REGULAR_EXPRESSION "held-out check passed +[0-2] of 2 queries")
+    # --set replaces scene-file members before the file is read: what it sets
+    # is checked like the file, and errors point at the object in the file.
+    add_test(NAME harness.set_is_checked_as_the_file
+        COMMAND aobest-bench --scene-file "${PROJECT_SOURCE_DIR}/examples/scenes/toy-peg.json" --backend analytic
+            --set sampler.max_duration_s=0.01 --queries 1 --time 1)
+    set_tests_properties(harness.set_is_checked_as_the_file PROPERTIES
+        PASS_REGULAR_EXPRESSION "sampler.max_duration_s: value 0.01 must be >= sampler.min_duration_s = 0.05 \\(.*toy-peg.json:[0-9]+\\)")
+    add_test(NAME harness.set_refuses_a_path_through_a_value
+        COMMAND aobest-bench --scene-file "${PROJECT_SOURCE_DIR}/examples/scenes/toy-peg.json" --backend analytic
+            --set goal.fraction.x=1 --queries 1 --time 1)
+    set_tests_properties(harness.set_refuses_a_path_through_a_value PROPERTIES
+        PASS_REGULAR_EXPRESSION "--set goal.fraction.x: 'x' is not inside an object")
     if(TARGET aobest::bullet AND TARGET aobest::simbody)
         add_test(NAME harness.cross_engine_rollouts
             COMMAND aobest-bench --scene peg-3d --backend bullet --eval-backend simbody --planner est

@@ -28,6 +28,8 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
   --eval-backend NAME   evaluate the plans' rollouts on this backend instead (same scene):
                         a plan made in one engine, run in another
   --scene-file PATH     plan the scene in a scene file (docs/scene-files.md) instead
+  --set MEMBER=JSON     replace a member of the scene file before it is read, e.g.
+                        --set planner.goal_bias=0.3 --set cells.spread_m=0.001 (repeatable)
   --planner KIND        est | best | ao-best (default best); est = one nominal particle
   --config NAME         default | paper (default: default): paper plans with the paper's
                         Algorithm 1 as written (parents through the cells only, random
@@ -66,8 +68,8 @@ PlannerKind parse_planner(const std::string& s) {
     throw UsageError("--planner: value '" + s + "' is not one of est, best, ao-best");
 }
 
-void write_json(const std::string& path, const SceneRunner& runner, const std::string& eval_backend,
-                const QueryOptions& options,
+void write_json(const std::string& path, const SceneRunner& runner, const RunnerSettings& settings,
+                const std::string& eval_backend, const QueryOptions& options,
                 std::uint64_t seed, std::size_t threads, const std::vector<QueryRecord>& records,
                 const Summary& summary, const std::vector<double>& checkpoints) {
     std::ofstream file(path);
@@ -81,6 +83,9 @@ void write_json(const std::string& path, const SceneRunner& runner, const std::s
     json.field("time_budget_s", options.time_s).field("max_expansions", options.iterations);
     json.field("rollouts", options.rollouts);
     json.field("seed", static_cast<std::size_t>(seed)).field("threads", threads);
+    json.key("set").begin_array();
+    for (const auto& [member, text] : settings.overrides) json.value(member + "=" + text);
+    json.end_array();
     json.field("tree", options.reuse_tree ? "reuse" : "restart").field("batch", options.batch_size);
     json.field("held_out", options.held_out).field("held_out_min_success", options.held_out_min_success);
     json.key("queries").begin_array();
@@ -114,7 +119,7 @@ int run(int argc, char** argv) {
     const Arguments args(argc, argv,
                          {"--scene", "--scene-file", "--backend", "--eval-backend", "--planner", "--config", "--particles",
                           "--plan-time-step",
-                          "--time", "--max-expansions", "--queries", "--rollouts",
+                          "--set", "--time", "--max-expansions", "--queries", "--rollouts",
                           "--seed", "--threads", "--batch", "--held-out", "--held-out-min", "--tree", "--cost-at", "--json"},
                          {"--list", "--help"});
     if (args.has("--help")) {
@@ -156,17 +161,23 @@ int run(int argc, char** argv) {
     const std::string scene = args.text("--scene", "toy-peg");
     const std::string backend = args.text("--backend", "analytic");
 
-    const double plan_time_step_s = args.positive("--plan-time-step", 0.0);
-    const auto runner = args.has("--scene-file")
-                            ? scene_file_runner(args.text("--scene-file", ""), backend, threads,
-                                                plan_time_step_s)
-                            : find_scene(scene, backend, threads, plan_time_step_s);
+    RunnerSettings settings{.threads = threads, .plan_time_step_s = args.positive("--plan-time-step", 0.0)};
+    for (const std::string& assignment : args.all("--set")) {
+        const auto equals = assignment.find('=');
+        if (equals == std::string::npos || equals == 0)
+            throw UsageError("--set: value '" + assignment + "' is not MEMBER=JSON (e.g. planner.goal_bias=0.3)");
+        settings.overrides.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
+    }
+    const auto runner = args.has("--scene-file") ? scene_file_runner(args.text("--scene-file", ""), backend, settings)
+                                                 : find_scene(scene, backend, settings);
     if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");
     const std::string eval_backend = args.text("--eval-backend", backend);
     if (eval_backend != backend) {
+        RunnerSettings evaluation = settings;
+        evaluation.plan_time_step_s = 0.0;
         const auto evaluator = args.has("--scene-file")
-                                   ? scene_file_runner(args.text("--scene-file", ""), eval_backend, threads)
-                                   : find_scene(scene, eval_backend, threads);
+                                   ? scene_file_runner(args.text("--scene-file", ""), eval_backend, evaluation)
+                                   : find_scene(scene, eval_backend, evaluation);
         if (!evaluator)
             throw UsageError("--eval-backend: no scene '" + runner->scene + "' on backend '" + eval_backend + "'");
         options.evaluate_with = evaluator->evaluate;
@@ -203,7 +214,7 @@ int run(int argc, char** argv) {
         std::printf("  at %6.3g s: %5.1f %% solved, median best cost %.4f\n", t, 100.0 * c.solved_fraction,
                     c.median_cost);
     }
-    if (args.has("--json")) write_json(args.text("--json", ""), *runner, eval_backend, options, seed, threads, records, summary, checkpoints);
+    if (args.has("--json")) write_json(args.text("--json", ""), *runner, settings, eval_backend, options, seed, threads, records, summary, checkpoints);
     return 0;
 }
 

@@ -294,7 +294,7 @@ void print_summary(const CampaignSpec& c, const CampaignResults& results) {
 
 /// Fig. 2: one Peg-3D plan, and its planning belief at every knot.
 void write_trajectory(const std::string& path, double time_s, std::size_t iterations, std::uint64_t seed) {
-    const auto runner = find_scene("peg-3d", "bullet", 1);
+    const auto runner = find_scene("peg-3d", "bullet", {});
     if (!runner) throw UsageError("fig2: needs the Bullet backend (peg-3d on bullet)");
     QueryOptions options;
     options.planner = PlannerKind::ao_best;

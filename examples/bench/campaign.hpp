@@ -161,7 +161,7 @@ public:
     SceneRunner& operator()(const std::string& scene, const std::string& backend) {
         const auto key = std::pair{scene, backend};
         if (auto it = runners_.find(key); it != runners_.end()) return it->second;
-        auto made = find_scene(scene, backend, 1);
+        auto made = find_scene(scene, backend, {});
         if (!made)
             throw UsageError("campaign " + campaign_ + ": no scene '" + scene + "' on backend '" + backend + "'");
         return runners_.emplace(key, std::move(*made)).first->second;

@@ -34,10 +34,17 @@ public:
             if (!contains(flags, arg)) throw UsageError("unknown option '" + arg + "' (see --help)");
             if (i + 1 >= argc) throw UsageError(arg + ": missing value");
             values_[arg] = argv[++i];
+            every_[arg].push_back(values_[arg]);
         }
     }
 
     [[nodiscard]] bool has(const std::string& flag) const { return values_.count(flag) > 0; }
+
+    /// Every value a repeatable flag was given, in order (`text` gives the last).
+    [[nodiscard]] std::vector<std::string> all(const std::string& flag) const {
+        const auto it = every_.find(flag);
+        return it == every_.end() ? std::vector<std::string>{} : it->second;
+    }
 
     [[nodiscard]] std::string text(const std::string& flag, const std::string& fallback) const {
         const auto it = values_.find(flag);
@@ -94,6 +101,7 @@ private:
     }
 
     std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> every_;
 };
 
 /// Runs a program's body, turning usage errors and refused input into a

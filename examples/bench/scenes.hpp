@@ -3,6 +3,7 @@
 // query runner. Backends found at configure time add their scenes
 // (AOBEST_BENCH_WITH_BULLET is set by examples/CMakeLists.txt).
 
+#include "cli.hpp"
 #include "query.hpp"
 
 #include <aobest/aobest.hpp>
@@ -15,11 +16,14 @@
 #include <aobest/backends/simbody/from_scene_file.hpp>
 #endif
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace aobest::bench {
@@ -38,11 +42,54 @@ struct SceneRunner {
         knots;
 };
 
+/// How a runner is built from a scene.
+struct RunnerSettings {
+    std::size_t threads = 1;        ///< AssemblyParams::threads (rollouts; planning by default)
+    double plan_time_step_s = 0.0;  ///< 0: the scene file's `planner.time_step_s`
+    /// scene-file members to replace, as (dotted path, JSON text): `--set planner.goal_bias=0.3`
+    std::vector<std::pair<std::string, std::string>> overrides;
+};
+
+// Gives `value` and everything in it the line `line`.
+inline void place_at_line(json::Value& value, std::size_t line) {
+    value.line = line;
+    if (auto* array = std::get_if<json::Array>(&value.data))
+        for (auto& v : *array) place_at_line(v, line);
+    if (auto* object = std::get_if<json::Object>(&value.data))
+        for (auto& [key, v] : *object) place_at_line(v, line);
+}
+
+/// Replaces (or adds) the member at `path` (dotted, through objects) of a
+/// scene-file document by `value`; refuses a path through a non-object. The
+/// new value takes the line of the object it goes into, so that an error in
+/// it points at that object in the file.
+inline void override_member(json::Value& doc, const std::string& path, json::Value value) {
+    json::Value* at = &doc;
+    std::string_view rest = path;
+    while (true) {
+        auto* object = std::get_if<json::Object>(&at->data);
+        if (object == nullptr) throw UsageError("--set " + path + ": '" + std::string(rest) + "' is not inside an object");
+        const auto dot = rest.find('.');
+        const std::string key(rest.substr(0, dot));
+        auto member = std::find_if(object->begin(), object->end(), [&](const auto& m) { return m.first == key; });
+        if (member == object->end()) {
+            object->emplace_back(key, json::Value{json::Object{}, at->line});
+            member = std::prev(object->end());
+        }
+        if (dot == std::string_view::npos) {
+            place_at_line(value, at->line);
+            member->second = std::move(value);
+            return;
+        }
+        at = &member->second;
+        rest = rest.substr(dot + 1);
+    }
+}
+
 struct SceneEntry {
     std::string scene;
     std::string backend;
-    /// threads: per planner; plan_time_step_s: 0 for the scene's own
-    std::function<SceneRunner(std::size_t threads, double plan_time_step_s)> make;
+    std::function<SceneRunner(const RunnerSettings&)> make;
 };
 
 /// A runner that plans on `planning` and rolls plans out on `executing` (the
@@ -90,14 +137,25 @@ template <class Engine, class SceneFrom>
 }
 
 /// A runner for a scene file on a backend, or nothing for an unknown backend.
-/// Plans at `plan_time_step_s` (0: the file's `planner.time_step_s`, else its
-/// `time_step_s`) and rolls the plans out at the file's `time_step_s`.
+/// Plans at `settings.plan_time_step_s` (0: the file's `planner.time_step_s`)
+/// and rolls the plans out at the file's `time_step_s`.
 [[nodiscard]] inline std::optional<SceneRunner> scene_file_runner(const std::string& path, const std::string& backend,
-                                                                  std::size_t threads, double plan_time_step_s = 0.0) {
-    SceneFile file = load_scene_file(path);
-    file.task.assembly.threads = threads;
+                                                                  const RunnerSettings& settings) {
+    SceneFile file = [&] {
+        if (settings.overrides.empty()) return load_scene_file(path);
+        json::Value doc;
+        try {
+            doc = json::parse_file(path);
+            for (const auto& [member, text] : settings.overrides)
+                override_member(doc, member, json::parse(text, "--set " + member));
+        } catch (const json::ParseError& e) {
+            throw InvalidInput("scene_file", e.what());
+        }
+        return read_scene(doc, path);
+    }();
+    file.task.assembly.threads = settings.threads;
     SceneFile planning = file;
-    planning.time_step_s = plan_time_step_s > 0.0 ? plan_time_step_s : file.plan_time_step_s;
+    planning.time_step_s = settings.plan_time_step_s > 0.0 ? settings.plan_time_step_s : file.plan_time_step_s;
     const std::string name = file.task.name.empty() ? path : file.task.name;
     auto runner_on = [&]<class Engine>(auto scene_from) {
         return make_runner(name, backend, file.task, dynamics_of<Engine>(planning, scene_from),
@@ -127,11 +185,14 @@ inline constexpr std::array<const char*, 2> wide_peg_scenes{"peg-3d-wide", "peg-
 [[nodiscard]] inline const std::vector<SceneEntry>& scene_registry() {
     static const std::vector<SceneEntry> entries = [] {
         std::vector<SceneEntry> list{
-            {"toy-peg", "analytic", [](std::size_t threads, double plan_time_step_s) {
+            {"toy-peg", "analytic", [](const RunnerSettings& settings) {
+                 if (!settings.overrides.empty())
+                     throw UsageError("--set: the built-in toy-peg has no scene file; use --scene-file "
+                                      "examples/scenes/toy-peg.json");
                  analytic::ToyPeg toy = analytic::toy_peg();
-                 toy.task.assembly.threads = threads;
+                 toy.task.assembly.threads = settings.threads;
                  analytic::PlanarBoxScene planning = toy.scene;
-                 if (plan_time_step_s > 0.0) planning.time_step_s = plan_time_step_s;
+                 if (settings.plan_time_step_s > 0.0) planning.time_step_s = settings.plan_time_step_s;
                  using Dynamics = AssemblyDynamics<analytic::PlanarBoxEngine>;
                  return make_runner("toy-peg", "analytic", toy.task,
                                     Dynamics(analytic::PlanarBoxEngine(planning), toy.task.assembly),
@@ -146,9 +207,8 @@ inline constexpr std::array<const char*, 2> wide_peg_scenes{"peg-3d-wide", "peg-
 #endif
         auto add = [&](const std::string& scene) {
             for (const auto& engine : engines)
-                list.push_back({scene, engine, [scene, engine](std::size_t threads, double plan_time_step_s) {
-                                    return *scene_file_runner(shipped_scene(scene), engine, threads,
-                                                              plan_time_step_s);
+                list.push_back({scene, engine, [scene, engine](const RunnerSettings& settings) {
+                                    return *scene_file_runner(shipped_scene(scene), engine, settings);
                                 }});
         };
         for (const std::string scene : paper_benchmarks) add(scene);
@@ -166,8 +226,8 @@ inline constexpr std::array<const char*, 2> wide_peg_scenes{"peg-3d-wide", "peg-
 }
 
 [[nodiscard]] inline std::optional<SceneRunner> find_scene(const std::string& scene, const std::string& backend,
-                                                           std::size_t threads, double plan_time_step_s = 0.0) {
-    if (const SceneEntry* entry = registered(scene, backend)) return entry->make(threads, plan_time_step_s);
+                                                           const RunnerSettings& settings) {
+    if (const SceneEntry* entry = registered(scene, backend)) return entry->make(settings);
     return std::nullopt;
 }
 
