@@ -25,6 +25,18 @@ static_assert(StoppingSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointR
 static_assert(ApproachableGoal<ParticleGoalBall, ParticleBelief>);
 static_assert(!StoppingSampler<at::Sampler, at::Belief, at::Control>);
 static_assert(!ApproachableGoal<at::Goal, at::Belief>);
+// The refinements B-EST uses when they are there: the shipped types model
+// them, the minimal archetypes (plain Algorithm 1) do not.
+static_assert(AbandoningDynamics<AnalyticDynamics>);
+static_assert(PoolDynamics<AnalyticDynamics>);
+static_assert(SteeringSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
+static_assert(SpreadBelief<ParticleBelief>);
+static_assert(SpreadCellMap<GridCellMap6, ParticleBelief::projection_type>);
+static_assert(!AbandoningDynamics<at::Dynamics>);
+static_assert(!PoolDynamics<at::Dynamics>);
+static_assert(!SteeringSampler<at::Sampler, at::Belief, at::Control>);
+static_assert(!SpreadBelief<at::Belief>);
+static_assert(!SpreadCellMap<at::Cells, at::Belief::projection_type>);
 
 // Archetypes that model the concepts.
 static_assert(Belief<at::Belief>);

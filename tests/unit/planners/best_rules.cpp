@@ -176,3 +176,38 @@ TEST_CASE("Algorithm 1 as written tries no stop controls and still reaches the g
     CHECK(ParticleGoalBall(fs.task.goal).contains(plan.beliefs.back()));
     for (const auto& node : planner.tree().nodes()) CHECK_FALSE(same_bits(node.control.duration_s, 0.37));
 }
+
+TEST_CASE("directed expansions: one seed one tree, another tree than EST's, and refused without bounds") {
+    FreeSpaceTask fs;
+    fs.task.planner.directed_share = 0.3;
+    auto a = fs.planner(4);
+    auto b = fs.planner(4);
+    Termination sa = Termination::after_iterations(20000), sb = sa;
+    const auto pa = a.plan(sa);
+    const auto pb = b.plan(sb);
+    REQUIRE(pa.solved());
+    CHECK(same_plan(pa, pb));
+    require_same_tree(a, b);
+    fs.task.planner.directed_share = 0.0;
+    auto est = fs.planner(4);
+    Termination sc = Termination::after_iterations(20000);
+    CHECK_FALSE(same_plan(est.plan(sc), pa));
+    fs.task.planner.directed_share = 0.3;
+    fs.task.assembly.bounds = SetPointBounds{};
+    CHECK_THROWS_WITH_AS((void)fs.planner(4), doctest::Contains("planner.directed_share"), InvalidInput);
+}
+
+TEST_CASE("the spread axis changes where the cells send the search, and keeps one seed one tree") {
+    const ToyPegPlanner plain;
+    ToyPegPlanner spread;
+    spread.toy.task.planner.spread_cell = 0.001;
+    auto a = spread.planner(6);
+    auto b = spread.planner(6);
+    auto c = plain.planner(6);
+    Termination sa = Termination::after_iterations(800), sb = sa, sc = sa;
+    (void)a.plan(sa);
+    (void)b.plan(sb);
+    (void)c.plan(sc);
+    require_same_tree(a, b);
+    CHECK(a.cells().cell_count() > c.cells().cell_count());
+}

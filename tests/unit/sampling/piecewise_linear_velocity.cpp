@@ -50,3 +50,42 @@ TEST_CASE("the sampler refuses bounds it cannot honour") {
     params.max_linear_speed_mps = -1.0;
     CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, 0.001), doctest::Contains("-1"), InvalidInput);
 }
+
+TEST_CASE("steering draws targets inside the bounds and ramps the set point toward them") {
+    PiecewiseLinearVelocityParams params;
+    params.dof = DofProjection::planar3;
+    params.max_linear_speed_mps = 0.05;
+    SetPointBounds bounds;
+    bounds.min_position_m = Vector3(-0.02, -1.0, 0.0);
+    bounds.max_position_m = Vector3(0.02, 1.0, 0.04);
+    bounds.max_rotation_rad = 0.2;
+    const PiecewiseLinearVelocity sampler(params, 0.001, bounds);
+    Rng rng(3);
+    ParticleBelief belief;
+    belief.particles.resize(1);
+    for (int i = 0; i < 200; ++i) {
+        const Vector6 target = sampler.sample_target(rng);
+        CHECK(target[0] >= -0.02);
+        CHECK(target[0] <= 0.02);
+        CHECK(target[2] >= 0.0);
+        CHECK(target[2] <= 0.04);
+        CHECK(std::abs(target[4]) <= 0.2 + 1e-12);
+        CHECK(sampler.distance(target, target) == 0.0);
+        const SetPointRamp u = sampler.steer(belief, target, rng);
+        CHECK(u.end_twist.head<3>().norm() <= 0.05 + 1e-12);
+        // From rest, the ramp's set point travels half its end twist times
+        // its duration: toward the target on every free axis.
+        for (const int axis : {0, 2})
+            if (std::abs(target[axis]) > 1e-6) CHECK(u.end_twist[axis] * target[axis] > 0.0);
+        CHECK(u.end_twist[1] == 0.0);  // a locked axis
+    }
+    // A target within reach is reached exactly: 2 Δ / T from rest.
+    Vector6 near = Vector6::Zero();
+    near[0] = 0.001;
+    const SetPointRamp u = sampler.steer(belief, near, rng);
+    CHECK(0.5 * u.end_twist[0] * u.duration_s == doctest::Approx(0.001));
+    // Without finite bounds there is nowhere to draw targets.
+    const PiecewiseLinearVelocity unbounded(params, 0.001);
+    CHECK_THROWS_WITH_AS((void)unbounded.sample_target(rng), doctest::Contains("bounds.min_position_m"),
+                         InvalidInput);
+}
