@@ -19,14 +19,14 @@ using BulletDynamics = AssemblyDynamics<bullet::BulletEngine>;
 struct PegScene {
     SceneFile file = load_scene_file(std::string(AOBEST_SCENE_DIR) + "/peg-3d.json");
 
-    [[nodiscard]] BulletDynamics dynamics(std::size_t threads) const {
-        AssemblyParams params = file.task.assembly;
-        params.threads = threads;
-        return {bullet::BulletEngine(bullet::scene_from(file)), params};
-    }
+    BulletDynamics dynamics{bullet::BulletEngine(bullet::scene_from(file)), file.task.assembly};
 
-    [[nodiscard]] auto plan(const BulletDynamics& dynamics, std::uint64_t seed) const {
-        auto planner = make_best(dynamics, file.task, file.task.start_belief(10, seed), seed);
+    /// B-EST on `threads` threads; batches of `batch` expansions.
+    [[nodiscard]] auto plan(std::uint64_t seed, std::size_t threads = 1, std::size_t batch = 1) const {
+        AssemblyTask task = file.task;
+        task.planner.threads = threads;
+        task.planner.batch_size = batch;
+        auto planner = make_best(dynamics, task, task.start_belief(10, seed), seed);
         Termination stop = Termination::after_iterations(6000);
         return planner.plan(stop);
     }
@@ -36,11 +36,10 @@ struct PegScene {
 
 TEST_CASE("Peg-3D on Bullet: a B-EST plan replays to its stored beliefs bit for bit") {
     const PegScene peg;
-    const BulletDynamics dynamics = peg.dynamics(1);
-    const auto plan = peg.plan(dynamics, 5);
+    const auto plan = peg.plan(5);
     REQUIRE(plan.solved());
-    auto workspace = dynamics.make_workspace();
-    const auto replayed = replay(dynamics, plan.beliefs.front(), plan.controls, workspace);
+    auto workspace = peg.dynamics.make_workspace();
+    const auto replayed = replay(peg.dynamics, plan.beliefs.front(), plan.controls, workspace);
     REQUIRE(replayed.beliefs.size() == plan.beliefs.size());
     for (std::size_t i = 0; i < plan.beliefs.size(); ++i) {
         CAPTURE(i);
@@ -50,17 +49,20 @@ TEST_CASE("Peg-3D on Bullet: a B-EST plan replays to its stored beliefs bit for 
     CHECK(ParticleGoalBall(peg.file.task.goal).contains(replayed.beliefs.back()));
 }
 
-TEST_CASE("Peg-3D on Bullet: one seed gives the same plan with 1 and with 2 threads") {
+TEST_CASE("Peg-3D on Bullet: one seed gives the same plan with 1 and with 2 threads, batched or not") {
     const PegScene peg;
-    const auto one = peg.plan(peg.dynamics(1), 6);
-    const auto two = peg.plan(peg.dynamics(2), 6);
-    REQUIRE(one.solved());
-    REQUIRE(two.solved());
-    CHECK(one.iterations == two.iterations);
-    CHECK(same_bits(one.cost, two.cost));
-    REQUIRE(one.beliefs.size() == two.beliefs.size());
-    for (std::size_t i = 0; i < one.beliefs.size(); ++i) {
-        CAPTURE(i);
-        CHECK(bitwise_equal(one.beliefs[i], two.beliefs[i]));
+    for (const std::size_t batch : {std::size_t{1}, std::size_t{4}}) {
+        CAPTURE(batch);
+        const auto one = peg.plan(6, 1, batch);
+        const auto two = peg.plan(6, 2, batch);
+        REQUIRE(one.solved());
+        REQUIRE(two.solved());
+        CHECK(one.iterations == two.iterations);
+        CHECK(same_bits(one.cost, two.cost));
+        REQUIRE(one.beliefs.size() == two.beliefs.size());
+        for (std::size_t i = 0; i < one.beliefs.size(); ++i) {
+            CAPTURE(i);
+            CHECK(bitwise_equal(one.beliefs[i], two.beliefs[i]));
+        }
     }
 }
