@@ -51,7 +51,7 @@ int run(int argc, char** argv) {
     const double rate = args.positive("--rate", 200.0);
     const std::string prefix = args.text("--out", scene + "-demo");
 
-    const auto runner = find_scene(scene, backend, {.threads = threads});
+    const auto runner = find_scene(scene, backend, on_threads(threads));
     if (!runner) throw UsageError("--scene/--backend: '" + scene + "' on '" + backend + "' is not in this build");
     std::printf("%s on %s: 10 mm peg, 10.5 mm hole, grasp noise 2.5 mm / 0.015 rad; %zu queries of %.3g s, %zu "
                 "rollouts per plan, %zu threads\n",

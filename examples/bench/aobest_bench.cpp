@@ -161,7 +161,8 @@ int run(int argc, char** argv) {
     const std::string scene = args.text("--scene", "toy-peg");
     const std::string backend = args.text("--backend", "analytic");
 
-    RunnerSettings settings{.threads = threads, .plan_time_step_s = args.positive("--plan-time-step", 0.0)};
+    RunnerSettings settings = on_threads(threads);
+    settings.plan_time_step_s = args.positive("--plan-time-step", 0.0);
     for (const std::string& assignment : args.all("--set")) {
         const auto equals = assignment.find('=');
         if (equals == std::string::npos || equals == 0)

@@ -50,6 +50,13 @@ struct RunnerSettings {
     std::vector<std::pair<std::string, std::string>> overrides;
 };
 
+/// The settings of a runner on `threads` threads, the scene as its file says.
+[[nodiscard]] inline RunnerSettings on_threads(std::size_t threads) {
+    RunnerSettings settings;
+    settings.threads = threads;
+    return settings;
+}
+
 // Gives `value` and everything in it the line `line`.
 inline void place_at_line(json::Value& value, std::size_t line) {
     value.line = line;
