@@ -47,7 +47,7 @@ struct ImpedanceParams {
 /// lumping the robot's apparent inertia at the part's centre of mass is the
 /// model aobest uses (docs/design.md): it is what makes an explicit spring
 /// force stable at a 1 ms step (for a 0.1 kg peg alone the rotational spring
-/// would ring at ~6000 rad/s, see ENGINE_NOTES), and its stiffness under load
+/// would ring at ~6000 rad/s), and its stiffness under load
 /// is then exactly the nominal one.
 struct ApparentInertia {
     double mass_kg = 1.0;          ///< >= 0

@@ -4,7 +4,7 @@
 //
 // One Bullet world per `make_world(n)`: the static environment plus n copies
 // of the object, in collision groups that meet the environment only. Facts
-// this relies on (shared/ENGINE_NOTES.md, re-measured by the conformance
+// this relies on (measured on Debian's Bullet 3.24, re-measured by the conformance
 // suite):
 //  - `stepSimulation(h, 0)` takes exactly one step of h;
 //  - with `m_deterministicOverlappingPairs` each body's result is the same as
@@ -14,7 +14,7 @@
 //    cleaned from the broadphase;
 //  - `setLinearFactor` / `setAngularFactor` hold locked DoFs exactly.
 // Double precision: the beliefs are doubles, and millimetre clearances over
-// metre-scale coordinates keep their digits; ENGINE_NOTES measured float at
+// metre-scale coordinates keep their digits; float was measured at
 // ~2.5 M particle-steps/s, our benchmark measures double.
 //
 // Build: link `aobest::bullet` (it adds Bullet's double-precision libraries
