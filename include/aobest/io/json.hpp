@@ -1,12 +1,20 @@
 #pragma once
 // A small JSON reader for scene files: a document tree whose every value
 // remembers the line it started on, so that errors about a field can name
-// the file, the line and the value. RFC 8259 syntax; numbers are doubles.
+// the file, the line and the value (Debian 12's nlohmann 3.11 gives no
+// per-value lines). RFC 8259 syntax, all of it: \u escapes (surrogate pairs
+// included) become UTF-8, and strings must be valid UTF-8 without raw
+// control characters. Numbers are doubles; one beyond a double's range is
+// refused. Limits that keep a hostile file from taking the process down:
+// nesting at most `max_depth` levels, files at most `max_file_bytes`, and
+// only regular files are read (a FIFO or a device would block or never end).
 
 #include "aobest/errors.hpp"
 
 #include <charconv>
 #include <cstddef>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -16,6 +24,11 @@
 #include <vector>
 
 namespace aobest::json {
+
+/// Deepest nesting of arrays and objects a document may have.
+inline constexpr std::size_t max_depth = 256;
+/// Largest file `parse_file` reads (scene files are a few kB).
+inline constexpr std::uintmax_t max_file_bytes = 16U << 20U;
 
 /// A syntax error: `line` is 1-based.
 class ParseError : public std::runtime_error {
@@ -103,10 +116,14 @@ private:
         const char c = peek();
         Value v;
         v.line = line_;
-        if (c == '{') {
-            v.data = parse_object();
-        } else if (c == '[') {
-            v.data = parse_array();
+        if (c == '{' || c == '[') {
+            if (depth_ == max_depth) fail("arrays and objects nest deeper than " + std::to_string(max_depth) + " levels");
+            ++depth_;
+            if (c == '{')
+                v.data = parse_object();
+            else
+                v.data = parse_array();
+            --depth_;
         } else if (c == '"') {
             v.data = parse_string();
         } else if (c == 't' || c == 'f' || c == 'n') {
@@ -158,11 +175,20 @@ private:
         expect('"');
         std::string s;
         while (pos_ < text_.size()) {
-            const char c = text_[pos_++];
-            if (c == '"') return s;
+            const auto c = static_cast<unsigned char>(text_[pos_]);
+            if (c == '"') {
+                ++pos_;
+                return s;
+            }
             if (c == '\n') fail("line break inside a string");
+            if (c < 0x20) fail("control character " + std::to_string(c) + " inside a string (write it escaped)");
+            if (c >= 0x80) {
+                append_utf8_sequence(s);
+                continue;
+            }
+            ++pos_;
             if (c != '\\') {
-                s += c;
+                s += static_cast<char>(c);
                 continue;
             }
             if (pos_ >= text_.size()) break;
@@ -176,10 +202,79 @@ private:
                 case 'r': s += '\r'; break;
                 case 'b': s += '\b'; break;
                 case 'f': s += '\f'; break;
-                default: fail(std::string("unsupported escape '\\") + e + "' in a string");
+                case 'u': append_code_point(s, parse_escaped_code_point()); break;
+                default: fail(std::string("unknown escape '\\") + e + "' in a string");
             }
         }
         fail("unterminated string");
+    }
+
+    // Four hex digits after "\u".
+    std::uint32_t parse_hex4() {
+        if (pos_ + 4 > text_.size()) fail("\\u needs four hex digits");
+        std::uint32_t v = 0;
+        for (int k = 0; k < 4; ++k) {
+            const char h = text_[pos_++];
+            v <<= 4U;
+            if (h >= '0' && h <= '9')
+                v |= static_cast<std::uint32_t>(h - '0');
+            else if (h >= 'a' && h <= 'f')
+                v |= static_cast<std::uint32_t>(h - 'a' + 10);
+            else if (h >= 'A' && h <= 'F')
+                v |= static_cast<std::uint32_t>(h - 'A' + 10);
+            else
+                fail("\\u needs four hex digits");
+        }
+        return v;
+    }
+
+    // The code point of "\uXXXX", or of a surrogate pair "\uD8XX\uDCXX".
+    std::uint32_t parse_escaped_code_point() {
+        const std::uint32_t first = parse_hex4();
+        if (first >= 0xDC00 && first <= 0xDFFF) fail("\\u escape is a lone low surrogate");
+        if (first < 0xD800 || first > 0xDBFF) return first;
+        if (text_.substr(pos_, 2) != "\\u") fail("\\u escape is a high surrogate without its low half");
+        pos_ += 2;
+        const std::uint32_t second = parse_hex4();
+        if (second < 0xDC00 || second > 0xDFFF) fail("\\u escape is a high surrogate without its low half");
+        return 0x10000 + ((first - 0xD800) << 10U) + (second - 0xDC00);
+    }
+
+    static void append_code_point(std::string& s, std::uint32_t cp) {
+        const auto byte = [&](std::uint32_t b) { s += static_cast<char>(b); };
+        if (cp < 0x80) {
+            byte(cp);
+        } else if (cp < 0x800) {
+            byte(0xC0 | (cp >> 6U));
+            byte(0x80 | (cp & 0x3FU));
+        } else if (cp < 0x10000) {
+            byte(0xE0 | (cp >> 12U));
+            byte(0x80 | ((cp >> 6U) & 0x3FU));
+            byte(0x80 | (cp & 0x3FU));
+        } else {
+            byte(0xF0 | (cp >> 18U));
+            byte(0x80 | ((cp >> 12U) & 0x3FU));
+            byte(0x80 | ((cp >> 6U) & 0x3FU));
+            byte(0x80 | (cp & 0x3FU));
+        }
+    }
+
+    // One UTF-8 encoded character from the text, checked (no overlong form,
+    // no surrogate, nothing past U+10FFFF), appended as it is.
+    void append_utf8_sequence(std::string& s) {
+        const auto lead = static_cast<unsigned char>(text_[pos_]);
+        const std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
+        if (length == 0 || lead > 0xF4 || pos_ + length > text_.size()) fail("invalid UTF-8 in a string");
+        std::uint32_t cp = lead & (0x7FU >> length);
+        for (std::size_t k = 1; k < length; ++k) {
+            const auto next = static_cast<unsigned char>(text_[pos_ + k]);
+            if ((next & 0xC0U) != 0x80U) fail("invalid UTF-8 in a string");
+            cp = (cp << 6U) | (next & 0x3FU);
+        }
+        const std::uint32_t least = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
+        if (cp < least || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) fail("invalid UTF-8 in a string");
+        s.append(text_.substr(pos_, length));
+        pos_ += length;
     }
 
     bool parse_bool_or_null(std::string_view word) {
@@ -200,18 +295,47 @@ private:
         const std::size_t start = pos_;
         while (pos_ < text_.size() && std::string_view("+-0123456789.eE").find(text_[pos_]) != std::string_view::npos)
             ++pos_;
-        double v = 0.0;
-        const auto [end, ec] = std::from_chars(text_.data() + start, text_.data() + pos_, v);
-        if (start == pos_ || ec != std::errc{} || end != text_.data() + pos_)
-            fail("expected a value, found '" + std::string(text_.substr(start, std::max<std::size_t>(pos_ - start, 1))) +
+        const std::string_view token = text_.substr(start, pos_ - start);
+        if (!is_json_number(token))
+            fail("expected a value, found '" + std::string(text_.substr(start, std::max<std::size_t>(token.size(), 1))) +
                  "'");
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
+        if (ec == std::errc::result_out_of_range) fail("number " + std::string(token) + " is beyond a double's range");
+        if (ec != std::errc{} || end != token.data() + token.size()) fail("expected a value, found '" + std::string(token) + "'");
         return v;
+    }
+
+    // RFC 8259: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
+    static bool is_json_number(std::string_view t) {
+        std::size_t i = 0;
+        const auto digits = [&] {
+            const std::size_t from = i;
+            while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+            return i - from;
+        };
+        if (i < t.size() && t[i] == '-') ++i;
+        if (i < t.size() && t[i] == '0')
+            ++i;
+        else if (digits() == 0)
+            return false;
+        if (i < t.size() && t[i] == '.') {
+            ++i;
+            if (digits() == 0) return false;
+        }
+        if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+            ++i;
+            if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+            if (digits() == 0) return false;
+        }
+        return i == t.size();
     }
 
     std::string_view text_;
     std::string source_;
     std::size_t pos_ = 0;
     std::size_t line_ = 1;
+    std::size_t depth_ = 0;
 };
 
 [[nodiscard]] inline Value parse(std::string_view text, const std::string& source = "<json>") {
@@ -219,7 +343,15 @@ private:
 }
 
 [[nodiscard]] inline Value parse_file(const std::string& path) {
-    std::ifstream file(path);
+    std::error_code error;
+    const auto status = std::filesystem::status(path, error);
+    if (error || !std::filesystem::exists(status)) throw InvalidInput("scene_file", "cannot open '" + path + "'");
+    if (!std::filesystem::is_regular_file(status))
+        throw InvalidInput("scene_file", "'" + path + "' is not a regular file (a directory, FIFO or device)");
+    const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+    if (error || bytes > max_file_bytes)
+        throw InvalidInput("scene_file", "'" + path + "' is larger than " + std::to_string(max_file_bytes) + " bytes");
+    std::ifstream file(path, std::ios::binary);
     if (!file) throw InvalidInput("scene_file", "cannot open '" + path + "'");
     std::ostringstream buffer;
     buffer << file.rdbuf();
