@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""Which fresh grasps a plan fails, and how: reads aobest-bench JSON files
+(written with --json, rollouts > 0) and prints, over their solved queries,
+
+  - how the rollouts ended: assembled within the limit, removed by the
+    strict reading (and in which segment of the plan, as a share of its
+    length), assembled only as executed, ended outside the goal ball or not
+    at rest;
+  - whether the failing grasps lie beyond the planning cloud: for each free
+    axis of the grasp error, the share of rollouts whose grasp is outside
+    the range the planner's N grasps spanned on that axis, for failures and
+    for successes.
+
+    examples/plots/rollout_failures.py peg-3d.json [more.json ...]
+"""
+import argparse
+import json
+
+AXES = ["x", "y", "z", "rx", "ry", "rz"]
+
+
+def grasp_vectors(grasps):
+    return [p + r for p, r in zip(grasps["position_m"], grasps["rotation_rad"])]
+
+
+def free_axes(vectors):
+    """Axes on which the grasps vary at all."""
+    return [a for a in range(6) if any(abs(v[a]) > 0.0 for v in vectors)]
+
+
+def beyond(vector, low, high, axes):
+    """The free axes on which `vector` lies outside [low, high]."""
+    return [a for a in axes if vector[a] < low[a] or vector[a] > high[a]]
+
+
+def analyse(paths, radius):
+    totals = {"rollouts": 0, "strict_success": 0, "removed": 0, "executed_only": 0, "outside": 0, "moving": 0}
+    removal_position = []  # segment index / segments, per removed rollout
+    beyond_counts = {"failed": [0, 0], "succeeded": [0, 0]}  # [beyond on some axis, all]
+    per_axis = {}
+    for path in paths:
+        with open(path) as f:
+            data = json.load(f)
+        for q in data["queries"]:
+            if not q["solved"] or "rollouts" not in q or not q["rollouts"]["assembled"]:
+                continue
+            planned = grasp_vectors(q["planning_grasps"])
+            rolled = q["rollouts"]
+            fresh = grasp_vectors(rolled["grasps"])
+            axes = free_axes(planned + fresh)
+            low = [min(v[a] for v in planned) for a in range(6)]
+            high = [max(v[a] for v in planned) for a in range(6)]
+            for i, vector in enumerate(fresh):
+                totals["rollouts"] += 1
+                removed_in = rolled["over_limit_segment"][i]
+                assembled = rolled["assembled"][i]
+                strict_ok = assembled and removed_in is None
+                if strict_ok:
+                    totals["strict_success"] += 1
+                if removed_in is not None:
+                    totals["removed"] += 1
+                    removal_position.append(removed_in / max(1, q["segments"]))
+                    if assembled:
+                        totals["executed_only"] += 1
+                if not assembled:
+                    if rolled["goal_distance_m"][i] >= radius:
+                        totals["outside"] += 1
+                    else:
+                        totals["moving"] += 1
+                outside = beyond(vector, low, high, axes)
+                key = "succeeded" if strict_ok else "failed"
+                beyond_counts[key][0] += 1 if outside else 0
+                beyond_counts[key][1] += 1
+                for a in outside:
+                    per_axis.setdefault(AXES[a], [0, 0])[0 if key == "failed" else 1] += 1
+    return totals, removal_position, beyond_counts, per_axis
+
+
+def share(k, n):
+    return "-" if n == 0 else "%.1f %%" % (100.0 * k / n)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("json", nargs="+", help="aobest-bench --json files")
+    parser.add_argument("--radius", type=float, default=0.001,
+                        help="the goal ball's radius in m, to tell 'outside' from 'not at rest' (default 0.001)")
+    args = parser.parse_args()
+    totals, removal_position, beyond_counts, per_axis = analyse(args.json, args.radius)
+    n = totals["rollouts"]
+    if n == 0:
+        print("no evaluated rollouts in these files (run aobest-bench with --rollouts and --json)")
+        return
+    print("%d rollouts of the solved queries" % n)
+    print("  succeeded, strict:                  %s" % share(totals["strict_success"], n))
+    print("  removed by the strict reading:      %s" % share(totals["removed"], n))
+    print("    of which assembled as executed:   %s" % share(totals["executed_only"], n))
+    print("  not assembled, outside the ball:    %s" % share(totals["outside"], n))
+    print("  not assembled, in it but moving:    %s" % share(totals["moving"], n))
+    if removal_position:
+        removal_position.sort()
+        quartiles = [removal_position[int(q * (len(removal_position) - 1))] for q in (0.25, 0.5, 0.75)]
+        print("  removed at segment / segments: quartiles %.2f, %.2f, %.2f" % tuple(quartiles))
+    failed, succeeded = beyond_counts["failed"], beyond_counts["succeeded"]
+    print("grasp beyond the planned grasps' range on some free axis:")
+    print("  failed rollouts:     %s of %d" % (share(failed[0], failed[1]), failed[1]))
+    print("  succeeded rollouts:  %s of %d" % (share(succeeded[0], succeeded[1]), succeeded[1]))
+    for axis in AXES:
+        if axis in per_axis:
+            f, s = per_axis[axis]
+            print("    axis %-2s: %s of failed, %s of succeeded" % (axis, share(f, failed[1]), share(s, succeeded[1])))
+    if failed[1] and succeeded[1] and failed[0] and succeeded[0]:
+        ratio = (failed[0] / failed[1]) / (succeeded[0] / succeeded[1])
+        print("  a grasp beyond the cloud is %.1f times as common among failures" % ratio)
+
+
+if __name__ == "__main__":
+    main()
