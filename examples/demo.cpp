@@ -78,14 +78,15 @@ int run(int argc, char** argv) {
         rows.push_back({kind == PlannerKind::est ? "EST (N = 1)" : "AO-B-EST (N = 10)", summarize(records)});
         if (kind == PlannerKind::ao_best) robust = std::move(records);
     }
-    std::printf("\n%-18s %8s %14s %12s %14s\n", "planner", "solved", "first plan [s]", "median cost",
-                "rollout success");
+    std::printf("\n%-18s %8s %14s %12s %16s %12s\n", "planner", "solved", "first plan [s]", "median cost",
+                "success: strict", "as executed");
     for (const Row& r : rows)
-        std::printf("%-18s %7.0f%% %14.2f %12.4f %13.1f%%\n", r.planner.c_str(), 100.0 * r.summary.solve_rate,
-                    r.summary.median_time_to_first_s, r.summary.median_cost, 100.0 * r.summary.mean_eval_success);
+        std::printf("%-18s %7.0f%% %14.2f %12.4f %15.1f%% %11.1f%%\n", r.planner.c_str(), 100.0 * r.summary.solve_rate,
+                    r.summary.median_time_to_first_s, r.summary.median_cost, 100.0 * r.summary.mean_eval_success,
+                    100.0 * r.summary.mean_eval_success_as_executed);
     std::printf("\nfirst plan: median wall time to the first solution; cost: spring work plus time (J), median of "
-                "the final plans;\nrollout success: share of fresh grasps for which the plan ends in the hole, at rest, "
-                "never over 30 N / 3 N m.\n");
+                "the final plans;\nsuccess: share of fresh grasps for which the plan ends in the hole, at rest; "
+                "strict: never over 30 N / 3 N m\n(the paper's reading), as executed: whatever the force on the way.\n");
 
     for (const QueryRecord& r : robust)
         if (r.solved && (best_plan == nullptr || r.eval_success > best_plan->eval_success)) best_plan = &r;
@@ -97,10 +98,11 @@ int run(int argc, char** argv) {
     const TrajectoryOutput written = write_plan_trajectory(
         prefix, file.task.start, file.time_step_s, rate, *best_plan,
         {{"scene", scene}, {"backend", backend}, {"planner", "ao-best"}, {"particles", "10"}});
-    std::printf("\nwrote %s.csv and %s.json: the AO-B-EST plan of seed %llu (%.1f %% rollout success, %.2f s of "
-                "motion), %zu set points at %.0f Hz\n",
+    std::printf("\nwrote %s.csv and %s.json: the AO-B-EST plan of seed %llu (%.1f %% rollout success strict, %.1f %% "
+                "as executed, %.2f s of motion), %zu set points at %.0f Hz\n",
                 prefix.c_str(), prefix.c_str(), static_cast<unsigned long long>(best_plan->seed),
-                100.0 * best_plan->eval_success, best_plan->plan_duration_s, written.samples, rate);
+                100.0 * best_plan->eval_success, 100.0 * best_plan->eval_success_as_executed,
+                best_plan->plan_duration_s, written.samples, rate);
     return 0;
 }
 

@@ -60,11 +60,11 @@ int run(int argc, char** argv) {
                                {"backend", backend},
                                {"planner", planner},
                                {"particles", std::to_string(options.planner == PlannerKind::est ? 1 : options.particles)}});
-    std::printf("%s on %s, %s: cost %.4f, %.2f s of motion, first plan after %.2f s, rollout success %.1f %%\n"
-                "wrote %s.csv and %s.json (%zu samples at %.0f Hz)\n",
+    std::printf("%s on %s, %s: cost %.4f, %.2f s of motion, first plan after %.2f s, rollout success %.1f %% strict, "
+                "%.1f %% as executed\nwrote %s.csv and %s.json (%zu samples at %.0f Hz)\n",
                 runner->scene.c_str(), backend.c_str(), planner.c_str(), record.cost, record.plan_duration_s,
-                record.time_to_first_s, 100.0 * record.eval_success, prefix.c_str(), prefix.c_str(), written.samples,
-                rate);
+                record.time_to_first_s, 100.0 * record.eval_success, 100.0 * record.eval_success_as_executed,
+                prefix.c_str(), prefix.c_str(), written.samples, rate);
     return 0;
 }
 

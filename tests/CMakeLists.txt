@@ -31,6 +31,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/models/impedance.cpp
     unit/models/assembly_dynamics.cpp
     unit/models/particle_goal_ball.cpp
+    unit/models/monte_carlo.cpp
     unit/models/bad_input.cpp
     unit/planners/search_tree.cpp
     unit/planners/best.cpp
@@ -97,6 +98,13 @@ if(TARGET aobest-bench)
             --set goal.fraction.x=1 --queries 1 --time 1)
     set_tests_properties(harness.set_refuses_a_path_through_a_value PROPERTIES
         PASS_REGULAR_EXPRESSION "--set goal.fraction.x: 'x' is not inside an object")
+    find_package(Python3 COMPONENTS Interpreter)
+    if(Python3_Interpreter_FOUND)
+        add_test(NAME harness.eval_json_both_readings
+            COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:aobest-bench> -DPYTHON=${Python3_EXECUTABLE}
+                -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/bench/eval_json_consistent.py
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/eval_json.cmake)
+    endif()
     if(TARGET aobest::bullet AND TARGET aobest::simbody)
         add_test(NAME harness.cross_engine_rollouts
             COMMAND aobest-bench --scene peg-3d --backend bullet --eval-backend simbody --planner est

@@ -44,6 +44,10 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
                         no longer depend on the machine's speed
   --queries Q           number of queries (default 10)
   --rollouts M          Monte-Carlo rollouts per plan, 0 for none (default 200)
+  --eval-mode MODE      strict | as-executed | both (default both): strict fails a rollout the
+                        moment it passes the wrench limit (the paper's reading); as-executed
+                        runs the plan to its end whatever the wrench and records each
+                        rollout's peak force and torque; both gives both from one run
   --seed S              base seed (default 1)
   --threads T           threads of one pool: a batch's expansions with --batch, else each
                         expansion's particles; and the rollouts' particles (default 1)
@@ -53,6 +57,10 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
                         the tree until one reaches --held-out-min; when time runs out, return
                         the best checked (a departure from the paper; default 0 = off)
   --held-out-min S      held-out success to accept, in (0, 1] (default 0.96)
+  --held-out-confidence C
+                        accept when the one-sided Wilson lower bound at confidence C, in
+                        (0, 1), of the held-out rate reaches --held-out-min, instead of the
+                        rate itself (default: the rate)
   --tree MODE           AO-B-EST between rounds: reuse | restart (default reuse)
   --cost-at LIST        also report, at these times (e.g. 1,10), the share of queries
                         solved and their median best cost
@@ -60,6 +68,13 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
   --list                list scenes and backends
   --help                this text
 )";
+
+aobest::EvaluationSemantics parse_eval_mode(const std::string& s) {
+    using aobest::EvaluationSemantics;
+    for (const auto mode : {EvaluationSemantics::strict, EvaluationSemantics::as_executed, EvaluationSemantics::both})
+        if (s == to_string(mode)) return mode;
+    throw UsageError("--eval-mode: value '" + s + "' is not one of strict, as-executed, both");
+}
 
 PlannerKind parse_planner(const std::string& s) {
     if (s == "est") return PlannerKind::est;
@@ -81,19 +96,23 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
     json.field("plan_time_step_s", runner.plan_time_step_s).field("time_step_s", runner.time_step_s);
     json.field("particles", options.planner == PlannerKind::est ? std::size_t{1} : options.particles);
     json.field("time_budget_s", options.time_s).field("max_expansions", options.iterations);
-    json.field("rollouts", options.rollouts);
+    json.field("rollouts", options.rollouts).field("eval_mode", std::string(to_string(options.semantics)));
     json.field("seed", static_cast<std::size_t>(seed)).field("threads", threads);
     json.key("set").begin_array();
     for (const auto& [member, text] : settings.overrides) json.value(member + "=" + text);
     json.end_array();
     json.field("tree", options.reuse_tree ? "reuse" : "restart").field("batch", options.batch_size);
     json.field("held_out", options.held_out).field("held_out_min_success", options.held_out_min_success);
+    json.field("held_out_z", options.held_out_z);
     json.key("queries").begin_array();
     for (const auto& r : records) {
         json.begin_object();
         write_query_fields(json, r);
-        json.field("eval_success", r.eval_success);
+        json.field("eval_success", r.eval_success).field("eval_success_as_executed", r.eval_success_as_executed);
+        json.key("rollouts");
+        write_rollouts(json, r.eval_rollouts);
         json.field("held_out_success", r.held_out_success).field("candidates", r.candidates);
+        json.field("held_out_passed", r.held_out_passed);
         json.end_object();
     }
     json.end_array();
@@ -103,6 +122,8 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
     json.field("median_cost", summary.median_cost);
     json.field("mean_eval_success", summary.mean_eval_success);
     json.field("mean_eval_success_all", summary.mean_eval_success_all);
+    json.field("mean_eval_success_as_executed", summary.mean_eval_success_as_executed);
+    json.field("mean_eval_success_as_executed_all", summary.mean_eval_success_as_executed_all);
     json.key("cost_at_s").begin_object();
     for (const double t : checkpoints) {
         const CostAt c = cost_at(records, t);
@@ -119,8 +140,8 @@ int run(int argc, char** argv) {
     const Arguments args(argc, argv,
                          {"--scene", "--scene-file", "--backend", "--eval-backend", "--planner", "--config", "--particles",
                           "--plan-time-step",
-                          "--set", "--time", "--max-expansions", "--queries", "--rollouts",
-                          "--seed", "--threads", "--batch", "--held-out", "--held-out-min", "--tree", "--cost-at", "--json"},
+                          "--set", "--time", "--max-expansions", "--queries", "--rollouts", "--eval-mode",
+                          "--seed", "--threads", "--batch", "--held-out", "--held-out-min", "--held-out-confidence", "--tree", "--cost-at", "--json"},
                          {"--list", "--help"});
     if (args.has("--help")) {
         std::cout << usage;
@@ -136,10 +157,19 @@ int run(int argc, char** argv) {
     options.time_s = args.positive("--time", 10.0);
     options.iterations = args.count("--max-expansions", 0);
     options.rollouts = args.count("--rollouts", 200);
+    options.semantics = parse_eval_mode(args.text("--eval-mode", "both"));
     options.held_out = args.count("--held-out", 0);
     options.held_out_min_success = args.positive("--held-out-min", 0.96);
     if (!(options.held_out_min_success <= 1.0))
         throw UsageError("--held-out-min: value " + args.text("--held-out-min", "") + " must lie in (0, 1]");
+    if (args.has("--held-out-confidence")) {
+        const double confidence = args.positive("--held-out-confidence", 0.95);
+        if (!(confidence < 1.0))
+            throw UsageError("--held-out-confidence: value " + args.text("--held-out-confidence", "") +
+                             " must lie in (0, 1)");
+        if (options.held_out == 0) throw UsageError("--held-out-confidence: needs --held-out M");
+        options.held_out_z = aobest::normal_quantile(confidence);
+    }
     if (options.held_out > 0 && options.planner == PlannerKind::ao_best)
         throw UsageError("--held-out: checks est and best plans; ao-best keeps improving its plan instead");
     const std::string tree = args.text("--tree", "reuse");
@@ -176,6 +206,7 @@ int run(int argc, char** argv) {
     if (eval_backend != backend) {
         RunnerSettings evaluation = settings;
         evaluation.plan_time_step_s = 0.0;
+        evaluation.without_contact_spread = true;
         const auto evaluator = args.has("--scene-file")
                                    ? scene_file_runner(args.text("--scene-file", ""), eval_backend, evaluation)
                                    : find_scene(scene, eval_backend, evaluation);
@@ -203,11 +234,13 @@ int run(int argc, char** argv) {
     std::printf("  solve rate               %.3f\n", summary.solve_rate);
     std::printf("  median time to first    %8.3f s\n", summary.median_time_to_first_s);
     std::printf("  median cost             %8.4f\n", summary.median_cost);
-    std::printf("  mean Monte-Carlo success %.3f (unsolved queries as 0: %.3f)\n", summary.mean_eval_success,
+    std::printf("  mean Monte-Carlo success %.3f strict (unsolved queries as 0: %.3f)\n", summary.mean_eval_success,
                 summary.mean_eval_success_all);
+    std::printf("                           %.3f as executed (unsolved queries as 0: %.3f)\n",
+                summary.mean_eval_success_as_executed, summary.mean_eval_success_as_executed_all);
     if (options.held_out > 0) {
         std::size_t passed = 0;
-        for (const auto& r : records) passed += r.held_out_success >= options.held_out_min_success ? 1U : 0U;
+        for (const auto& r : records) passed += r.held_out_passed ? 1U : 0U;
         std::printf("  held-out check passed    %zu of %zu queries\n", passed, queries);
     }
     for (const double t : checkpoints) {

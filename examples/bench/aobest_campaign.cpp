@@ -28,6 +28,7 @@
 namespace {
 
 using namespace aobest::bench;
+using aobest::EvaluationSemantics;
 
 constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
   CAMPAIGN              fig4 | fig5 | fig6 | table1 | fig2
@@ -112,8 +113,10 @@ CampaignSpec particles_campaign(const Scale& scale) {
     const std::vector<EvaluationSpec> rollouts{{"bullet", scale.quick ? std::size_t{20} : std::size_t{100}}};
     const std::vector<std::size_t> counts = scale.quick ? std::vector<std::size_t>{1, 4}
                                                         : std::vector<std::size_t>{1, 2, 4, 6, 8, 10, 12, 14, 16};
-    for (const std::size_t n : counts)
-        c.groups.push_back(group_of("peg-3d", n == 1 ? PlannerKind::est : PlannerKind::best, n, plans, rollouts));
+    // Peg-3D under both readings of the paper's tolerance, strict first.
+    for (const std::string scene : {"peg-3d", "peg-3d-wide"})
+        for (const std::size_t n : counts)
+            c.groups.push_back(group_of(scene, n == 1 ? PlannerKind::est : PlannerKind::best, n, plans, rollouts));
     return c;
 }
 
@@ -131,7 +134,8 @@ CampaignSpec table_campaign(const Scale& scale, const std::string& eval_backend,
     if (max_queries < plans)
         throw UsageError("--max-queries: value " + std::to_string(max_queries) + " is below the " +
                          std::to_string(plans) + " plans asked for");
-    for (const std::string scene : {"peg-5d", "rail-3d", "puzzle-5d"})
+    // Peg-5D under both readings of the paper's tolerance.
+    for (const std::string scene : {"peg-5d", "rail-3d", "puzzle-5d", "peg-5d-wide"})
         for (const PlannerKind planner : {PlannerKind::est, PlannerKind::ao_best})
             c.groups.push_back(planning_until(group_of(scene, planner, 10, plans, rollouts), plans, max_queries));
     return c;
@@ -143,11 +147,13 @@ struct GroupEvaluation {
     std::vector<double> per_plan;
 };
 
-GroupEvaluation evaluation_of(const CampaignResults& results, std::size_t group, std::size_t e) {
+GroupEvaluation evaluation_of(const CampaignResults& results, std::size_t group, std::size_t e,
+                              EvaluationSemantics reading) {
     GroupEvaluation out;
     for (const auto& r : results[group]) {
         if (!r.selected) continue;
-        const SuccessCount& s = r.evaluations.at(e);
+        const RolloutTally& tally = r.evaluations.at(e);
+        const SuccessCount& s = reading == EvaluationSemantics::strict ? tally.strict : tally.as_executed;
         out.pooled.successes += s.successes;
         out.pooled.trials += s.trials;
         out.per_plan.push_back(static_cast<double>(s.successes) / static_cast<double>(s.trials));
@@ -166,10 +172,14 @@ std::vector<QueryRecord> records_of(const CampaignResults& results, std::size_t 
     return out;
 }
 
-/// Table I: for each scene and evaluation, EST (group g) against AO-B-EST (g + 1).
+/// The two readings of a rollout's success, in the order they are reported.
+constexpr EvaluationSemantics readings[] = {EvaluationSemantics::strict, EvaluationSemantics::as_executed};
+
+/// Table I: for each scene, evaluation and reading, EST (group g) against AO-B-EST (g + 1).
 struct PlannerTest {
     std::size_t est_group = 0;
     std::size_t evaluation = 0;
+    EvaluationSemantics reading = EvaluationSemantics::strict;
     GroupEvaluation est, ao_best;
     double fisher_p = std::numeric_limits<double>::quiet_NaN();
     std::optional<WelchResult> welch;
@@ -178,18 +188,20 @@ struct PlannerTest {
 std::vector<PlannerTest> planner_tests(const CampaignSpec& c, const CampaignResults& results) {
     std::vector<PlannerTest> tests;
     for (std::size_t g = 0; g + 1 < c.groups.size(); g += 2)
-        for (std::size_t e = 0; e < c.groups[g].evaluations.size(); ++e) {
-            PlannerTest t;
-            t.est_group = g;
-            t.evaluation = e;
-            t.est = evaluation_of(results, g, e);
-            t.ao_best = evaluation_of(results, g + 1, e);
-            if (t.est.pooled.trials > 0 && t.ao_best.pooled.trials > 0)
-                t.fisher_p = fisher_exact_two_sided(t.ao_best.pooled, t.est.pooled);
-            if (t.est.per_plan.size() >= 2 && t.ao_best.per_plan.size() >= 2)
-                t.welch = welch_t_test(t.ao_best.per_plan, t.est.per_plan);
-            tests.push_back(std::move(t));
-        }
+        for (std::size_t e = 0; e < c.groups[g].evaluations.size(); ++e)
+            for (const EvaluationSemantics reading : readings) {
+                PlannerTest t;
+                t.est_group = g;
+                t.evaluation = e;
+                t.reading = reading;
+                t.est = evaluation_of(results, g, e, reading);
+                t.ao_best = evaluation_of(results, g + 1, e, reading);
+                if (t.est.pooled.trials > 0 && t.ao_best.pooled.trials > 0)
+                    t.fisher_p = fisher_exact_two_sided(t.ao_best.pooled, t.est.pooled);
+                if (t.est.per_plan.size() >= 2 && t.ao_best.per_plan.size() >= 2)
+                    t.welch = welch_t_test(t.ao_best.per_plan, t.est.per_plan);
+                tests.push_back(std::move(t));
+            }
     return tests;
 }
 
@@ -226,11 +238,19 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
                 json.value(u.duration_s).end_array();
             }
             json.end_array();
+            // Per evaluation: successes under both readings, trials, and
+            // the rollouts (record_json.hpp).
             json.key("successes").begin_array();
-            for (const auto& s : r.evaluations) json.value(s.successes);
+            for (const auto& t : r.evaluations) json.value(t.strict.successes);
+            json.end_array();
+            json.key("successes_as_executed").begin_array();
+            for (const auto& t : r.evaluations) json.value(t.as_executed.successes);
             json.end_array();
             json.key("trials").begin_array();
-            for (const auto& s : r.evaluations) json.value(s.trials);
+            for (const auto& t : r.evaluations) json.value(t.strict.trials);
+            json.end_array();
+            json.key("rollouts").begin_array();
+            for (const auto& t : r.evaluations) write_rollouts(json, t.records);
             json.end_array();
             json.end_object();
         }
@@ -240,7 +260,12 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
         json.field("queries", s.queries).field("solve_rate", s.solve_rate);
         json.field("median_time_to_first_s", s.median_time_to_first_s).field("median_cost", s.median_cost);
         json.key("success_rate").begin_array();
-        for (std::size_t e = 0; e < group.evaluations.size(); ++e) json.value(rate(evaluation_of(results, g, e).pooled));
+        for (std::size_t e = 0; e < group.evaluations.size(); ++e)
+            json.value(rate(evaluation_of(results, g, e, EvaluationSemantics::strict).pooled));
+        json.end_array();
+        json.key("success_rate_as_executed").begin_array();
+        for (std::size_t e = 0; e < group.evaluations.size(); ++e)
+            json.value(rate(evaluation_of(results, g, e, EvaluationSemantics::as_executed).pooled));
         json.end_array();
         json.end_object();
         json.end_object();
@@ -252,6 +277,7 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
             json.begin_object();
             json.field("scene", c.groups[t.est_group].scene);
             json.field("evaluation", c.groups[t.est_group].evaluations[t.evaluation].name());
+            json.field("semantics", std::string(to_string(t.reading)));
             json.field("est_success_rate", rate(t.est.pooled)).field("ao_best_success_rate", rate(t.ao_best.pooled));
             json.field("est_queries", results[t.est_group].size());
             json.field("ao_best_queries", results[t.est_group + 1].size());
@@ -277,17 +303,19 @@ void print_summary(const CampaignSpec& c, const CampaignResults& results) {
                     c.groups[g].label().c_str(), static_cast<std::size_t>(std::lround(s.solve_rate * static_cast<double>(s.queries))),
                     s.queries, s.median_time_to_first_s, s.median_cost);
         for (std::size_t e = 0; e < c.groups[g].evaluations.size(); ++e) {
-            const GroupEvaluation ge = evaluation_of(results, g, e);
-            std::printf("  %s %.3f (%zu trials)", c.groups[g].evaluations[e].name().c_str(), rate(ge.pooled),
-                        ge.pooled.trials);
+            const GroupEvaluation strict = evaluation_of(results, g, e, EvaluationSemantics::strict);
+            const GroupEvaluation executed = evaluation_of(results, g, e, EvaluationSemantics::as_executed);
+            std::printf("  %s %.3f strict, %.3f as executed (%zu trials)", c.groups[g].evaluations[e].name().c_str(),
+                        rate(strict.pooled), rate(executed.pooled), strict.pooled.trials);
         }
         std::printf("\n");
     }
     if (c.name != "table1") return;
     std::printf("  Table I: AO-B-EST against EST\n");
     for (const auto& t : planner_tests(c, results))
-        std::printf("  %-10s %-12s EST %.3f (%zu plans)  AO-B-EST %.3f (%zu plans)  Fisher p %.3g  Welch p %.3g\n",
+        std::printf("  %-10s %-12s %-11s EST %.3f (%zu plans)  AO-B-EST %.3f (%zu plans)  Fisher p %.3g  Welch p %.3g\n",
                     c.groups[t.est_group].scene.c_str(), c.groups[t.est_group].evaluations[t.evaluation].name().c_str(),
+                    std::string(to_string(t.reading)).c_str(),
                     rate(t.est.pooled), t.est.per_plan.size(), rate(t.ao_best.pooled), t.ao_best.per_plan.size(),
                     t.fisher_p, t.welch ? t.welch->p_value : std::numeric_limits<double>::quiet_NaN());
 }
@@ -392,7 +420,8 @@ int run(int argc, char** argv, const Cluster& cluster) {
         std::string what;
         if (task.kind == Task::Kind::evaluate)
             what = group.evaluations[task.evaluation].name() + " " + std::to_string(std::lround(output.at(0))) + "/" +
-                   std::to_string(std::lround(output.at(1)));
+                   std::to_string(std::lround(output.at(1))) + " strict, " + std::to_string(std::lround(output.at(2))) +
+                   " as executed";
         else if (const QueryRecord r = unpack_record(output, 0); r.solved)
             what = "first after " + std::to_string(r.time_to_first_s) + " s";
         else

@@ -73,7 +73,7 @@ struct CampaignSpec {
 /// campaign can be extended with more.
 [[nodiscard]] inline std::string describe(const CampaignSpec& c, std::size_t ranks) {
     std::ostringstream s;
-    s << "aobest-campaign journal 1: " << c.name << " on " << c.backend << ", " << c.time_s << " s, " << c.iterations
+    s << "aobest-campaign journal 2: " << c.name << " on " << c.backend << ", " << c.time_s << " s, " << c.iterations
       << " expansions, seed " << c.seed << ", " << ranks << " rank(s);";
     for (const auto& g : c.groups) {
         s << " [" << g.label();
@@ -83,10 +83,18 @@ struct CampaignSpec {
     return s.str();
 }
 
+/// One plan's rollouts on one backend, under both readings of success
+/// (models/monte_carlo.hpp).
+struct RolloutTally {
+    SuccessCount strict;            ///< the paper's reading: removed at the wrench limit
+    SuccessCount as_executed;       ///< run to the end whatever the wrench
+    std::vector<RolloutRecord> records;  ///< per rollout
+};
+
 struct QueryResult {
     QueryRecord record;
     bool selected = false;                  ///< one of the group's plans that are rolled out
-    std::vector<SuccessCount> evaluations;  ///< per EvaluationSpec, when selected
+    std::vector<RolloutTally> evaluations;  ///< per EvaluationSpec, when selected
 };
 
 /// Every query of every group, by group then query index.
@@ -111,6 +119,18 @@ struct Task {
 
 // ---- results as flat arrays of doubles (every count is exact below 2^53) ----
 
+// A pose as position and rotation vector.
+inline void pack_pose(std::vector<double>& out, const Pose& p) {
+    const Vector3 rotation = rotation_log(p.orientation);
+    out.insert(out.end(), p.position.data(), p.position.data() + 3);
+    out.insert(out.end(), rotation.data(), rotation.data() + 3);
+}
+
+[[nodiscard]] inline Pose unpack_pose(const std::vector<double>& in, std::size_t at) {
+    return {Vector3(in.at(at), in.at(at + 1), in.at(at + 2)),
+            rotation_exp(Vector3(in.at(at + 3), in.at(at + 4), in.at(at + 5)))};
+}
+
 [[nodiscard]] inline std::vector<double> pack(const QueryRecord& q) {
     std::vector<double> out{q.solved ? 1.0 : 0.0,
                             q.time_to_first_s,
@@ -125,6 +145,12 @@ struct Task {
         out.insert(out.end(), u.end_twist.data(), u.end_twist.data() + u.end_twist.size());
         out.push_back(u.duration_s);
     }
+    const ExpansionStats& e = q.expansions;
+    for (const std::size_t n : {q.iterations_to_first, e.accepted, e.out_of_bounds, e.too_long, e.over_cost,
+                                e.too_few_survivors, e.abandoned})
+        out.push_back(static_cast<double>(n));
+    out.push_back(static_cast<double>(q.planning_grasps.size()));
+    for (const Pose& g : q.planning_grasps) pack_pose(out, g);
     return out;
 }
 
@@ -151,17 +177,65 @@ struct Task {
         for (Eigen::Index k = 0; k < u.end_twist.size(); ++k) u.end_twist[k] = next();
         u.duration_s = next();
     }
+    r.iterations_to_first = count();
+    ExpansionStats& e = r.expansions;
+    for (std::size_t* n : {&e.accepted, &e.out_of_bounds, &e.too_long, &e.over_cost, &e.too_few_survivors,
+                           &e.abandoned})
+        *n = count();
+    r.planning_grasps.resize(count());
+    for (Pose& g : r.planning_grasps) {
+        g = unpack_pose(in, i);
+        i += 6;
+    }
     return r;
+}
+
+/// Both readings of a plan's rollouts, then per rollout its grasp (position,
+/// rotation vector), peak force and torque, removal segment (-1: none), goal
+/// distance and whether it assembled.
+[[nodiscard]] inline std::vector<double> pack(const EvaluationResult& r) {
+    std::vector<double> out{static_cast<double>(r.successes), static_cast<double>(r.rollouts),
+                            static_cast<double>(r.successes_as_executed)};
+    for (const RolloutRecord& x : r.records) {
+        pack_pose(out, x.grasp_error);
+        out.insert(out.end(), {x.peak.force_N, x.peak.torque_Nm,
+                               x.over_limit_segment ? static_cast<double>(*x.over_limit_segment) : -1.0,
+                               x.goal_distance_m, x.assembled ? 1.0 : 0.0});
+    }
+    return out;
+}
+
+/// Reads back what pack(EvaluationResult) wrote.
+[[nodiscard]] inline RolloutTally unpack_tally(const std::vector<double>& in) {
+    const auto count = [&](std::size_t i) { return static_cast<std::size_t>(in.at(i)); };
+    RolloutTally t;
+    t.strict = {count(0), count(1)};
+    t.as_executed = {count(2), count(1)};
+    constexpr std::size_t per_rollout = 11;
+    for (std::size_t i = 3; i + per_rollout <= in.size(); i += per_rollout) {
+        RolloutRecord x;
+        x.grasp_error = unpack_pose(in, i);
+        x.peak = {in[i + 6], in[i + 7]};
+        if (in[i + 8] >= 0.0) x.over_limit_segment = static_cast<std::size_t>(in[i + 8]);
+        x.goal_distance_m = in[i + 9];
+        x.assembled = in[i + 10] != 0.0;
+        t.records.push_back(x);
+    }
+    return t;
 }
 
 /// Each worker's runners, built on first use: no engine is shared between threads.
 class RunnerCache {
 public:
-    explicit RunnerCache(std::string campaign) : campaign_(std::move(campaign)) {}
+    RunnerCache(std::string campaign, std::string planning_backend)
+        : campaign_(std::move(campaign)), planning_backend_(std::move(planning_backend)) {}
     SceneRunner& operator()(const std::string& scene, const std::string& backend) {
         const auto key = std::pair{scene, backend};
         if (auto it = runners_.find(key); it != runners_.end()) return it->second;
-        auto made = find_scene(scene, backend, {});
+        RunnerSettings settings;
+        // Rollouts in another engine run its own contact (scenes.hpp).
+        settings.without_contact_spread = backend != planning_backend_;
+        auto made = find_scene(scene, backend, settings);
         if (!made)
             throw UsageError("campaign " + campaign_ + ": no scene '" + scene + "' on backend '" + backend + "'");
         return runners_.emplace(key, std::move(*made)).first->second;
@@ -169,6 +243,7 @@ public:
 
 private:
     std::string campaign_;
+    std::string planning_backend_;
     std::map<std::pair<std::string, std::string>, SceneRunner> runners_;
 };
 
@@ -188,8 +263,8 @@ private:
     const EvaluationResult r =
         runners(group.scene, spec.backend)
             .evaluate(results[task.group][task.query].record.controls, spec.rollouts,
-                      Rng::derive_seed(seed, 0xE7A1 + task.evaluation));
-    return {static_cast<double>(r.successes), static_cast<double>(r.rollouts)};
+                      Rng::derive_seed(seed, 0xE7A1 + task.evaluation), EvaluationSemantics::both);
+    return pack(r);
 }
 
 /// The next round's planning: a group's first round, or, for a group short of
@@ -305,7 +380,7 @@ template <class Report>
                                            Journal& journal, Report report) {
     // Engines are built once per worker and campaign, not per round.
     std::vector<RunnerCache> runners;
-    for (std::size_t w = 0; w < std::max<std::size_t>(workers, 1); ++w) runners.emplace_back(c.name);
+    for (std::size_t w = 0; w < std::max<std::size_t>(workers, 1); ++w) runners.emplace_back(c.name, c.backend);
     CampaignResults results(c.groups.size());
     for (auto tasks = planning_round(c, results); !tasks.empty(); tasks = planning_round(c, results)) {
         const auto outputs = run_round(c, tasks, results, cluster, runners, journal, report);
@@ -317,11 +392,8 @@ template <class Report>
     }
     const std::vector<Task> rollouts = select_plans(c, results);
     const auto outputs = run_round(c, rollouts, results, cluster, runners, journal, report);
-    for (std::size_t k = 0; k < rollouts.size(); ++k) {
-        SuccessCount& s = results[rollouts[k].group][rollouts[k].query].evaluations[rollouts[k].evaluation];
-        s.successes = static_cast<std::size_t>(outputs[k].at(0));
-        s.trials = static_cast<std::size_t>(outputs[k].at(1));
-    }
+    for (std::size_t k = 0; k < rollouts.size(); ++k)
+        results[rollouts[k].group][rollouts[k].query].evaluations[rollouts[k].evaluation] = unpack_tally(outputs[k]);
     return results;
 }
 

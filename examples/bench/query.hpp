@@ -29,15 +29,16 @@ enum class PlannerKind { est, best, ao_best };
 
 /// Monte-Carlo rollouts of a plan's controls over `rollouts` fresh grasps.
 using Evaluator = std::function<EvaluationResult(const std::vector<SetPointRamp>& controls, std::size_t rollouts,
-                                                 std::uint64_t seed)>;
+                                                 std::uint64_t seed, EvaluationSemantics semantics)>;
 
 /// The evaluator on `dynamics` for `task`'s start distribution and goal.
 template <class Dynamics>
-EvaluationResult evaluate_controls(const Dynamics& dynamics, const AssemblyTask& task, const std::vector<SetPointRamp>& controls,
-                         std::size_t rollouts, std::uint64_t seed) {
+EvaluationResult evaluate_controls(const Dynamics& dynamics, const AssemblyTask& task,
+                                   const std::vector<SetPointRamp>& controls, std::size_t rollouts,
+                                   std::uint64_t seed, EvaluationSemantics semantics) {
     auto workspace = dynamics.make_workspace();
     return evaluate_plan(dynamics, controls, task.start_distribution(), ParticleGoalBall(task.goal), rollouts, seed,
-                         workspace);
+                         workspace, semantics);
 }
 
 struct QueryOptions {
@@ -49,6 +50,8 @@ struct QueryOptions {
     /// machine's speed.
     std::size_t iterations = 0;
     std::size_t rollouts = 0;    ///< Monte-Carlo evaluation per plan; 0 = none
+    /// which readings of a rollout's success the evaluation computes
+    EvaluationSemantics semantics = EvaluationSemantics::both;
     bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart
     /// plan with the paper's Algorithm 1 as written (`algorithm1`)
     bool algorithm1 = false;
@@ -60,9 +63,15 @@ struct QueryOptions {
     /// restart below `held_out_min_success` (planners/held_out_check.hpp); 0 = off
     std::size_t held_out = 0;
     double held_out_min_success = 0.96;
+    /// > 0: pass on the Wilson lower bound at this many standard normal
+    /// quantiles instead of the raw held-out rate (HeldOutRule::z)
+    double held_out_z = 0.0;
     /// Evaluates the plans instead of the planning dynamics (cross-engine
     /// evaluation); empty = the planning dynamics.
     Evaluator evaluate_with;
+    /// Rolls out the held-out grasps: the planning engine on the problem as
+    /// judged (its step, its wrench limit); empty = the planning dynamics.
+    Evaluator check_with;
 };
 
 struct QueryRecord {
@@ -71,15 +80,20 @@ struct QueryRecord {
     double time_to_first_s = std::numeric_limits<double>::infinity();
     double cost = std::numeric_limits<double>::infinity();
     std::vector<std::pair<double, double>> cost_history;  ///< [t, c] at each improvement
-    double eval_success = std::numeric_limits<double>::quiet_NaN();  ///< NaN when not evaluated
+    double eval_success = std::numeric_limits<double>::quiet_NaN();  ///< strict; NaN when not evaluated
+    /// as executed; NaN when not evaluated so
+    double eval_success_as_executed = std::numeric_limits<double>::quiet_NaN();
+    std::vector<RolloutRecord> eval_rollouts;  ///< per rollout: peak wrench, where removed, how it ended
     double held_out_success = std::numeric_limits<double>::quiet_NaN();  ///< NaN without the check
     std::size_t candidates = 0;  ///< solutions checked on held-out grasps
+    bool held_out_passed = false;  ///< the returned plan passed the held-out rule
     std::size_t iterations = 0;
     std::size_t iterations_to_first = 0;  ///< expansions tried up to the first solution
     ExpansionStats expansions;            ///< where all the query's expansions went
     std::size_t nodes = 0;
     double plan_duration_s = 0.0;
     std::vector<SetPointRamp> controls;
+    std::vector<Pose> planning_grasps;  ///< the grasp errors the planner's particles carried
 
     /// The best cost known at time t of the query (inf before the first solution).
     [[nodiscard]] double cost_at(double t) const {
@@ -100,11 +114,13 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     planning.planner.batch_size = options.batch_size;
     planning.planner.threads = options.threads > 0 ? options.threads : task.assembly.threads;
     if (options.algorithm1) planning.planner = algorithm1(planning.planner);
-    auto planner = make_best(dynamics, planning, task.start_belief(options.particles, seed, nominal), seed);
+    ParticleBelief start = task.start_belief(options.particles, seed, nominal);
+    QueryRecord record;
+    for (std::size_t i = 0; i < start.particle_count(); ++i) record.planning_grasps.push_back(start.grasp_error(i));
+    auto planner = make_best(dynamics, planning, std::move(start), seed);
     Termination stop(options.time_s, options.iterations > 0 ? options.iterations : Termination::unlimited_iterations);
     if (progress) stop.on_progress(progress, 0.2);
 
-    QueryRecord record;
     record.seed = seed;
     typename decltype(planner)::plan_type plan;
     if (options.planner == PlannerKind::ao_best) {
@@ -114,12 +130,18 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
         plan = std::move(result.best);
     } else if (options.held_out > 0) {
         auto success_of = [&](const auto& candidate) {
-            return evaluate_controls(dynamics, task, candidate.controls, options.held_out,
-                                     Rng::derive_seed(seed, 0x4E1D))
+            const std::uint64_t check_seed = Rng::derive_seed(seed, 0x4E1D);
+            return (options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed,
+                                                            EvaluationSemantics::strict)
+                                       : evaluate_controls(dynamics, task, candidate.controls, options.held_out,
+                                                           check_seed, EvaluationSemantics::strict))
                 .success_rate();
         };
-        auto result = plan_until_held_out_success(planner, stop, success_of, options.held_out_min_success);
+        auto result = plan_until_held_out_success(
+            planner, stop, success_of,
+            HeldOutRule{.min_success = options.held_out_min_success, .z = options.held_out_z, .trials = options.held_out});
         record.held_out_success = result.best_success;
+        record.held_out_passed = result.passed;
         record.candidates = result.candidates;
         plan = std::move(result.best);
         if (plan.solved()) record.cost_history.emplace_back(plan.elapsed_s, plan.cost);
@@ -140,10 +162,13 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     record.controls = plan.controls;
     if (options.rollouts > 0) {
         const std::uint64_t eval_seed = Rng::derive_seed(seed, 0xE7A1);
-        record.eval_success = (options.evaluate_with
-                                   ? options.evaluate_with(plan.controls, options.rollouts, eval_seed)
-                                   : evaluate_controls(dynamics, task, plan.controls, options.rollouts, eval_seed))
-                                  .success_rate();
+        EvaluationResult evaluation =
+            options.evaluate_with
+                ? options.evaluate_with(plan.controls, options.rollouts, eval_seed, options.semantics)
+                : evaluate_controls(dynamics, task, plan.controls, options.rollouts, eval_seed, options.semantics);
+        record.eval_success = evaluation.success_rate();
+        record.eval_success_as_executed = evaluation.success_rate_as_executed();
+        record.eval_rollouts = std::move(evaluation.records);
     }
     return record;
 }
@@ -160,33 +185,57 @@ struct Summary {
     double solve_rate = 0.0;
     double median_time_to_first_s = std::numeric_limits<double>::quiet_NaN();  ///< over solved queries
     double median_cost = std::numeric_limits<double>::quiet_NaN();             ///< over solved queries
-    double mean_eval_success = std::numeric_limits<double>::quiet_NaN();       ///< over evaluated plans
-    double mean_eval_success_all = std::numeric_limits<double>::quiet_NaN();   ///< unsolved queries as 0
+    double mean_eval_success = std::numeric_limits<double>::quiet_NaN();       ///< strict, over evaluated plans
+    double mean_eval_success_all = std::numeric_limits<double>::quiet_NaN();   ///< strict, unsolved queries as 0
+    double mean_eval_success_as_executed = std::numeric_limits<double>::quiet_NaN();      ///< over evaluated plans
+    double mean_eval_success_as_executed_all = std::numeric_limits<double>::quiet_NaN();  ///< unsolved as 0
 };
+
+/// The mean of a success rate over the solved queries that have it, and
+/// over all queries (unsolved ones as 0) when every solved one has it.
+struct MeanSuccess {
+    double over_evaluated = std::numeric_limits<double>::quiet_NaN();
+    double over_all = std::numeric_limits<double>::quiet_NaN();
+};
+
+template <class Rate>
+[[nodiscard]] MeanSuccess mean_success(const std::vector<QueryRecord>& records, Rate rate_of) {
+    double sum = 0.0;
+    std::size_t evaluated = 0, solved = 0;
+    for (const auto& r : records) {
+        if (!r.solved) continue;
+        ++solved;
+        if (const double rate = rate_of(r); !std::isnan(rate)) {
+            sum += rate;
+            ++evaluated;
+        }
+    }
+    MeanSuccess m;
+    if (evaluated == 0) return m;
+    m.over_evaluated = sum / static_cast<double>(evaluated);
+    if (evaluated == solved) m.over_all = sum / static_cast<double>(records.size());
+    return m;
+}
 
 [[nodiscard]] inline Summary summarize(const std::vector<QueryRecord>& records) {
     Summary s;
     s.queries = records.size();
     std::vector<double> times, costs;
-    double eval_sum = 0.0;
-    std::size_t evaluated = 0, solved = 0;
     for (const auto& r : records) {
         if (!r.solved) continue;
-        ++solved;
         times.push_back(r.time_to_first_s);
         costs.push_back(r.cost);
-        if (!std::isnan(r.eval_success)) {
-            eval_sum += r.eval_success;
-            ++evaluated;
-        }
     }
-    if (s.queries > 0) s.solve_rate = static_cast<double>(solved) / static_cast<double>(s.queries);
+    if (s.queries > 0) s.solve_rate = static_cast<double>(times.size()) / static_cast<double>(s.queries);
     s.median_time_to_first_s = median(times);
     s.median_cost = median(costs);
-    if (evaluated > 0) {
-        s.mean_eval_success = eval_sum / static_cast<double>(evaluated);
-        if (evaluated == solved) s.mean_eval_success_all = eval_sum / static_cast<double>(s.queries);
-    }
+    const MeanSuccess strict = mean_success(records, [](const QueryRecord& r) { return r.eval_success; });
+    s.mean_eval_success = strict.over_evaluated;
+    s.mean_eval_success_all = strict.over_all;
+    const MeanSuccess executed =
+        mean_success(records, [](const QueryRecord& r) { return r.eval_success_as_executed; });
+    s.mean_eval_success_as_executed = executed.over_evaluated;
+    s.mean_eval_success_as_executed_all = executed.over_all;
     return s;
 }
 

@@ -48,6 +48,9 @@ struct RunnerSettings {
     double plan_time_step_s = 0.0;  ///< 0: the scene file's `planner.time_step_s`
     /// scene-file members to replace, as (dotted path, JSON text): `--set planner.goal_bias=0.3`
     std::vector<std::pair<std::string, std::string>> overrides;
+    /// Drop the file's `contact_spread`: rollouts in another engine than the
+    /// planner's run that engine's own contact, as a robot runs the world's.
+    bool without_contact_spread = false;
 };
 
 /// The settings of a runner on `threads` threads, the scene as its file says.
@@ -109,12 +112,13 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     auto run_on = std::make_shared<const Dynamics>(std::move(executing));
     SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}};
     runner.evaluate = [run_on, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
-                                     std::uint64_t seed) {
-        return evaluate_controls(*run_on, task, controls, rollouts, seed);
+                                     std::uint64_t seed, EvaluationSemantics semantics) {
+        return evaluate_controls(*run_on, task, controls, rollouts, seed, semantics);
     };
     runner.run = [plan_on, task, evaluate = runner.evaluate](QueryOptions options, std::uint64_t seed,
                                                                const ProgressLine& progress) {
         if (!options.evaluate_with) options.evaluate_with = evaluate;
+        options.check_with = evaluate;
         return run_query(*plan_on, task, options, seed, progress);
     };
     runner.knots = [plan_on, task](const std::vector<SetPointRamp>& controls, std::size_t particles,
@@ -137,12 +141,6 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     return std::string(AOBEST_SCENE_DIR) + "/" + name + ".json";
 }
 
-/// The scene file's assembly model on `Engine`, at the file's time step.
-template <class Engine, class SceneFrom>
-[[nodiscard]] AssemblyDynamics<Engine> dynamics_of(const SceneFile& file, SceneFrom scene_from) {
-    return AssemblyDynamics<Engine>(Engine(scene_from(file)), file.task.assembly);
-}
-
 /// A runner for a scene file on a backend, or nothing for an unknown backend.
 /// Plans at `settings.plan_time_step_s` (0: the file's `planner.time_step_s`)
 /// and rolls the plans out at the file's `time_step_s`.
@@ -161,12 +159,14 @@ template <class Engine, class SceneFrom>
         return read_scene(doc, path);
     }();
     file.task.assembly.threads = settings.threads;
+    if (settings.without_contact_spread) file.task.contact_spread = {};
     SceneFile planning = file;
     planning.time_step_s = settings.plan_time_step_s > 0.0 ? settings.plan_time_step_s : file.plan_time_step_s;
     const std::string name = file.task.name.empty() ? path : file.task.name;
+    // Planning at its step and with its margins; rollouts at the file's step, as judged.
     auto runner_on = [&]<class Engine>(auto scene_from) {
-        return make_runner(name, backend, file.task, dynamics_of<Engine>(planning, scene_from),
-                           dynamics_of<Engine>(file, scene_from));
+        return make_runner(name, backend, file.task, make_planning_dynamics(Engine(scene_from(planning)), file.task),
+                           make_dynamics(Engine(scene_from(file)), file.task));
     };
     if (backend == "analytic")
         return runner_on.template operator()<analytic::PlanarBoxEngine>(
@@ -200,10 +200,9 @@ inline constexpr std::array<const char*, 2> wide_peg_scenes{"peg-3d-wide", "peg-
                  toy.task.assembly.threads = settings.threads;
                  analytic::PlanarBoxScene planning = toy.scene;
                  if (settings.plan_time_step_s > 0.0) planning.time_step_s = settings.plan_time_step_s;
-                 using Dynamics = AssemblyDynamics<analytic::PlanarBoxEngine>;
                  return make_runner("toy-peg", "analytic", toy.task,
-                                    Dynamics(analytic::PlanarBoxEngine(planning), toy.task.assembly),
-                                    Dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task.assembly));
+                                    make_planning_dynamics(analytic::PlanarBoxEngine(planning), toy.task),
+                                    make_dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task));
              }}};
         std::vector<std::string> engines;
 #ifdef AOBEST_BENCH_WITH_BULLET

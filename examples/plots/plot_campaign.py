@@ -100,19 +100,23 @@ def draw_convergence(data, out):
     save(fig, out, "fig5")
 
 
-def failure_rates(group):
-    """Per solved plan: the share of its rollouts that failed."""
+def failure_rates(group, successes="successes"):
+    """Per solved plan: the share of its rollouts that failed, under the
+    reading `successes` names (strict, or "successes_as_executed")."""
     rates = []
     for q in group["queries"]:
-        if q["solved"] and q["trials"]:
-            rates.append(1.0 - q["successes"][0] / q["trials"][0])
+        if q["solved"] and q["trials"] and successes in q:
+            rates.append(1.0 - q[successes][0] / q["trials"][0])
     return rates
 
 
-def draw_particles(data, out):
+def failure_curve(data, successes, label, scene):
+    """N, mean failure rate and its standard error for each group of `scene` that has plans."""
     ns, means, errors = [], [], []
     for group in data["groups"]:
-        rates = failure_rates(group)
+        if group["scene"] != scene:
+            continue
+        rates = failure_rates(group, successes)
         if not rates:
             continue
         mean = sum(rates) / len(rates)
@@ -120,10 +124,28 @@ def draw_particles(data, out):
         ns.append(group["particles"])
         means.append(mean)
         errors.append(math.sqrt(var / len(rates)))
-        print("  N = %2d: failure rate %.3f over %d plans (standard error %.3f)"
-              % (group["particles"], mean, len(rates), errors[-1]))
+        print("  %s %s, N = %2d: failure rate %.3f over %d plans (standard error %.3f)"
+              % (scene, label, group["particles"], mean, len(rates), errors[-1]))
+    return ns, means, errors
+
+
+def draw_particles(data, out):
     fig, ax = plt.subplots(figsize=(6, 3.6))
-    ax.errorbar(ns, means, yerr=errors, marker="o", capsize=3, label="measured")
+    scenes = []
+    for group in data["groups"]:
+        if group["scene"] not in scenes:
+            scenes.append(group["scene"])
+    ns, means = [], []
+    for scene in scenes:
+        curve = failure_curve(data, "successes", "strict", scene)
+        if curve[0]:
+            if not ns:
+                ns, means = curve[0], curve[1]
+            ax.errorbar(*curve[:2], yerr=curve[2], marker="o", capsize=3, label="%s, strict (the paper's reading)" % scene)
+        executed = failure_curve(data, "successes_as_executed", "as executed", scene)
+        if executed[0]:
+            ax.errorbar(*executed[:2], yerr=executed[2], marker="s", capsize=3, linestyle="--",
+                        label="%s, as executed" % scene)
     # The two values the paper's text gives (Sec. VI-C): EST 31 %, N = 12 1 %.
     ax.plot([1, 12], [0.31, 0.01], "x", color="red", ms=8, label="paper (text)")
     ax.set_xticks(ns)
@@ -152,11 +174,12 @@ def number(value):
 def draw_table(data, out):
     rows = []
     for t in data["tests"]:
-        rows.append([t["scene"], t["evaluation"], percent(t["est_success_rate"]), percent(t["ao_best_success_rate"]),
+        rows.append([t["scene"], t["evaluation"], t.get("semantics", "strict"),
+                     percent(t["est_success_rate"]), percent(t["ao_best_success_rate"]),
                      "%d of %d / %d of %d" % (t["est_plans"], t["est_queries"], t["ao_best_plans"], t["ao_best_queries"]),
                      "%d / %d" % (t["est_trials"], t["ao_best_trials"]), number(t["fisher_p"]),
                      number(t["welch_p"])])
-    header = ["benchmark", "rollouts", "EST", "AO-B-EST", "plans", "trials", "Fisher p", "Welch p"]
+    header = ["benchmark", "rollouts", "reading", "EST", "AO-B-EST", "plans", "trials", "Fisher p", "Welch p"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for r in rows:
@@ -166,7 +189,7 @@ def draw_table(data, out):
     if rows:
         # The plans column ("14 of 14 / 14 of 49") needs twice a number's width.
         table = ax.table(cellText=rows, colLabels=header, loc="center",
-                         colWidths=[0.12, 0.14, 0.09, 0.09, 0.2, 0.13, 0.12, 0.12])
+                         colWidths=[0.11, 0.13, 0.11, 0.08, 0.08, 0.19, 0.12, 0.09, 0.09])
         table.auto_set_font_size(False)
         table.set_fontsize(8)
     ax.set_title("Table I analog: success rates of EST and AO-B-EST (N = 10), %g s per plan" % data["time_budget_s"],

@@ -15,6 +15,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace aobest::conformance {
@@ -146,6 +147,47 @@ TEST_CASE_TEMPLATE_DEFINE("backend conformance", Fixture, aobest_conformance) {
         ParticleBelief gentle = b;
         gentle.set_point.pose.position.z() = -0.025;
         CHECK(dyn.propagate(gentle, SetPointRamp{Twist::Zero(), 0.5}, next, ws).removed == 0);
+    }
+
+    if constexpr (MaterialEngine<typename Fixture::engine_type>) {
+        SUBCASE("each body takes its particle's own friction and contact softness") {
+            // Three parts hang 10 mm above the floor; the set point sinks
+            // 20 mm (about 10 N of press), slides 20 mm along x and holds.
+            const auto dyn = dynamics<Fixture>(-(peg_half_length + 0.01));
+            ContactMaterial slippery, sticky, soft;
+            slippery.friction = 0.1;
+            sticky.friction = 0.9;
+            soft.stiffness_N_per_m = 1e4;
+            soft.damping_Ns_per_m = 150.0;
+            ParticleBelief b = one_particle(Pose{}, SetPoint{});
+            b.particles.assign(4, b.particles[0]);
+            b.traits = std::make_shared<const std::vector<ParticleTraits>>(std::vector<ParticleTraits>{
+                {Pose{}, slippery}, {Pose{}, {}}, {Pose{}, sticky}, {Pose{}, soft}});
+            Twist down = Twist::Zero();
+            down[2] = -0.1;
+            Twist along = Twist::Zero();
+            along[0] = 0.1;
+            auto ws = dyn.make_workspace();
+            ParticleBelief next;
+            double pressed_z[4] = {};
+            int segment = 0;
+            for (const SetPointRamp& u : {SetPointRamp{down, 0.2}, SetPointRamp{Twist::Zero(), 0.2},
+                                          SetPointRamp{Twist::Zero(), 0.3}, SetPointRamp{along, 0.2},
+                                          SetPointRamp{Twist::Zero(), 0.2}, SetPointRamp{Twist::Zero(), 0.3}}) {
+                dyn.propagate(b, u, next, ws);
+                std::swap(b, next);
+                if (++segment == 3)
+                    for (int i = 0; i < 4; ++i) pressed_z[i] = b.particles[static_cast<std::size_t>(i)].pose.position.z();
+            }
+            for (const auto& p : b.particles) REQUIRE(p.alive);
+            // The spring drags each part until it pulls μ N: lags of about 1, 3 and 9 mm.
+            CHECK(b.particles[0].pose.position.x() > b.particles[1].pose.position.x() + 1e-3);
+            CHECK(b.particles[1].pose.position.x() > b.particles[2].pose.position.x() + 3e-3);
+            // Pressed with the same force (10 N), the soft contact yields at
+            // least ten times the rigid one's 10 µm (the analytic engine's
+            // penalty spring: F / k = 1 mm; Bullet's ERP and CFM: 0.24 mm).
+            CHECK(pressed_z[1] - pressed_z[3] > 1e-4);
+        }
     }
 
     SUBCASE("locked DoFs stay exactly where they started") {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A campaign killed (SIGKILL) once its journal holds a finished task, then
 # resumed with --resume, ends with the results of an uninterrupted run; and a
-# finished campaign of one query per line, extended to two with --resume,
+# finished campaign of one query per line (8 tasks: 4 lines planned and
+# rolled out), extended to two with --resume,
 # ends with those of a run of two. The quick Fig. 6 campaign under an
 # expansion budget, which fixes its plans.
 #   resume_agrees.sh CAMPAIGN WORK_DIR CMAKE SAME_RESULTS_SCRIPT
@@ -28,5 +29,5 @@ grep -E "resuming [1-9][0-9]* finished task" resume.log || { echo "nothing was r
 
 "$campaign" "${arguments[@]}" --queries 1 --out extended.json > /dev/null 2>&1
 "$campaign" "${arguments[@]}" --out extended.json --resume > /dev/null 2> extend.log
-grep -E "resuming 4 finished task" extend.log || { echo "the one-query run was not reused:"; cat extend.log; exit 1; }
+grep -E "resuming 8 finished task" extend.log || { echo "the one-query run was not reused:"; cat extend.log; exit 1; }
 "$cmake" -DONE=whole.json -DTWO=extended.json "-DAS_RUN=the run extended from one query per line" -P "$compare"

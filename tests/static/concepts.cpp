@@ -37,6 +37,8 @@ static_assert(!PoolDynamics<at::Dynamics>);
 static_assert(!SteeringSampler<at::Sampler, at::Belief, at::Control>);
 static_assert(!SpreadBelief<at::Belief>);
 static_assert(!SpreadCellMap<at::Cells, at::Belief::projection_type>);
+static_assert(MaterialEngine<analytic::PlanarBoxEngine>);
+static_assert(!MaterialEngine<at::EngineOf<at::World>>);
 
 // Archetypes that model the concepts.
 static_assert(Belief<at::Belief>);

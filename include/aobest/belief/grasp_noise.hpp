@@ -11,6 +11,7 @@
 //    noise, but the cloud reaches into both tails of every axis, where
 //    i.i.d. draws of 10 often leave gaps a plan then does not cover.
 
+#include "aobest/belief/contact_spread.hpp"
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/dof.hpp"
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -84,10 +86,12 @@ namespace detail {
 }  // namespace detail
 
 /// A belief of `count` particles at rest around the set point `start`, with
-/// grasp errors drawn from `noise`, independently or stratified.
+/// grasp errors drawn from `noise`, and then contact parameters from
+/// `contact` (none when it is empty), independently or stratified.
 [[nodiscard]] inline ParticleBelief sample_start_belief(const Pose& start, const GraspNoise& noise, DofProjection dof,
                                                         std::size_t count, Rng& rng,
-                                                        BeliefSampling sampling = BeliefSampling::independent) {
+                                                        BeliefSampling sampling = BeliefSampling::independent,
+                                                        const ContactSpread& contact = {}) {
     require_nonzero_count("particles", count);
     require_finite_entries("start.position", start.position);
     require_finite_entries("start.orientation", start.orientation.coeffs());
@@ -98,15 +102,20 @@ namespace detail {
     } else {
         for (std::size_t i = 0; i < count; ++i) grasps.push_back(sample_grasp_error(noise, dof, rng));
     }
+    const std::vector<ContactMaterial> materials =
+        draw_materials(contact, count, rng, sampling == BeliefSampling::stratified);
+    auto traits = std::make_shared<std::vector<ParticleTraits>>();
+    traits->reserve(count);
     ParticleBelief belief;
     belief.set_point.pose = start;
     belief.particles.reserve(count);
-    for (const Pose& grasp : grasps) {
+    for (std::size_t i = 0; i < count; ++i) {
+        traits->push_back({grasps[i], materials[i]});
         Particle p;
-        p.grasp_error = grasp;
-        p.pose = compose(start, grasp);
+        p.pose = compose(start, grasps[i]);
         belief.particles.push_back(p);
     }
+    belief.traits = std::move(traits);
     return belief;
 }
 

@@ -9,20 +9,26 @@
 // where E_i is particle i's grasp error (the true object pose relative to the
 // nominally grasped one). In free space every F_i settles on the set point, so
 // the objects keep their offsets E_i; only contact collapses the spread.
+//
+// E_i never changes along a trajectory, so it is not part of a particle's
+// state: it lives in the belief's traits (particle_traits.hpp), one table
+// that every belief of a tree shares.
 
+#include "aobest/belief/particle_traits.hpp"
 #include "aobest/geometry/pose.hpp"
 
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 namespace aobest {
 
+/// A particle's state: where its object is and how it moves.
 struct Particle {
     Pose pose;                     ///< object pose X_o^i
     Twist twist = Twist::Zero();   ///< object twist at its own origin
-    Pose grasp_error;              ///< E_i: true object pose in the nominal object frame
     bool alive = true;             ///< false once removed by the wrench limit
 };
 
@@ -33,8 +39,11 @@ struct SetPoint {
     Twist twist = Twist::Zero();
 };
 
-/// Pose of the frame the impedance controller acts on, for one particle.
-[[nodiscard]] inline Pose controlled_frame(const Particle& p) { return compose(p.pose, inverse(p.grasp_error)); }
+/// Pose of the frame the impedance controller acts on, for a particle whose
+/// grasp error is `grasp_error`.
+[[nodiscard]] inline Pose controlled_frame(const Particle& p, const Pose& grasp_error) {
+    return compose(p.pose, inverse(grasp_error));
+}
 
 class ParticleBelief {
 public:
@@ -43,8 +52,24 @@ public:
     using projection_type = Vector6;
 
     std::vector<Particle> particles;
+    /// Per particle, its grasp error and contact parameters, shared by every
+    /// belief that descends from the same start; null: every particle has
+    /// the nominal grasp and the scene's contact (standard EST's belief).
+    std::shared_ptr<const std::vector<ParticleTraits>> traits;
     SetPoint set_point;
     double time_s = 0.0;  ///< time since the start of the plan
+
+    /// Particle i's traits (the nominal ones without a table).
+    [[nodiscard]] const ParticleTraits& traits_of(std::size_t i) const {
+        static const ParticleTraits nominal{};
+        return traits ? (*traits)[i] : nominal;
+    }
+    /// E_i of particle i.
+    [[nodiscard]] const Pose& grasp_error(std::size_t i) const { return traits_of(i).grasp_error; }
+    /// The frame the impedance controller acts on, for particle i.
+    [[nodiscard]] Pose controlled_frame(std::size_t i) const {
+        return aobest::controlled_frame(particles[i], grasp_error(i));
+    }
 
     [[nodiscard]] std::size_t particle_count() const noexcept { return particles.size(); }
 
@@ -113,7 +138,12 @@ public:
         const Particle& p = a.particles[i];
         const Particle& q = b.particles[i];
         if (p.alive != q.alive || !same_pose(p.pose, q.pose) || !same(p.twist, q.twist) ||
-            !same_pose(p.grasp_error, q.grasp_error))
+            !same_pose(a.grasp_error(i), b.grasp_error(i)))
+            return false;
+        const ContactMaterial& m = a.traits_of(i).material;
+        const ContactMaterial& n = b.traits_of(i).material;
+        if (m.friction != n.friction || m.stiffness_N_per_m != n.stiffness_N_per_m ||
+            m.damping_Ns_per_m != n.damping_Ns_per_m)
             return false;
     }
     return true;

@@ -28,6 +28,7 @@
 //  - `penetration_depth(k)`: the deepest overlap of body k with the
 //    environment (m), 0 when apart.
 
+#include "aobest/belief/particle_traits.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/dof.hpp"
 #include "aobest/geometry/pose.hpp"
@@ -66,5 +67,19 @@ concept ContactEngine = requires(const E& engine, typename E::world_type& world,
     { world.step() } -> std::same_as<void>;
     { world.penetration_depth(body) } -> std::convertible_to<double>;
 };
+
+/// Refinement for model uncertainty: bodies with contact parameters of their
+/// own (belief/particle_traits.hpp). `world.set_material(k, m)` holds for
+/// body k until the next call (a reset keeps it), with the scene's value for
+/// each parameter m leaves unset. `engine.check_material(m, field)` refuses,
+/// naming `field`, a material the engine cannot give (a negative friction; a
+/// stiffness where the contact model has none).
+template <class E>
+concept MaterialEngine =
+    ContactEngine<E> && requires(const E& engine, typename E::world_type& world, std::size_t body,
+                                 const ContactMaterial& material, const std::string& field) {
+        { world.set_material(body, material) } -> std::same_as<void>;
+        { engine.check_material(material, field) } -> std::same_as<void>;
+    };
 
 }  // namespace aobest

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -137,6 +138,16 @@ public:
                 if (!(*a)[i].is_number()) fail(field(key) + "[" + std::to_string(i) + "]", (*a)[i], "must be a number");
                 out[static_cast<Eigen::Index>(i)] = std::get<double>((*a)[i].data);
             }
+        }
+    }
+
+    /// Bounds given as [min, max]; left unset when the key is absent.
+    void interval(const std::string& key, std::optional<Bounds>& out) {
+        if (const json::Value* v = get(key)) {
+            const auto* a = std::get_if<json::Array>(&v->data);
+            if (a == nullptr || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
+                fail(field(key), *v, "must be an array [min, max] of 2 numbers");
+            out = Bounds{std::get<double>((*a)[0].data), std::get<double>((*a)[1].data)};
         }
     }
 
@@ -272,6 +283,11 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
     noise.number("translation_sigma_m", task.noise.translation_sigma_m);
     noise.number("rotation_sigma_rad", task.noise.rotation_sigma_rad);
     noise.finish();
+    auto spread = root.object("contact_spread", empty);
+    spread.interval("friction", task.contact_spread.friction);
+    spread.interval("stiffness_N_per_m", task.contact_spread.stiffness_N_per_m);
+    spread.interval("damping_Ns_per_m", task.contact_spread.damping_Ns_per_m);
+    spread.finish();
     auto impedance = root.object("impedance", empty);
     impedance.number("translational_stiffness_N_per_m", task.assembly.impedance.translational_stiffness_N_per_m);
     impedance.number("rotational_stiffness_Nm_per_rad", task.assembly.impedance.rotational_stiffness_Nm_per_rad);
@@ -328,6 +344,9 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
                    std::array{BeliefSampling::independent, BeliefSampling::stratified},
                    "must be \"independent\" or \"stratified\"");
     planner.number("time_rate_W", task.time_rate_W);
+    planner.number("wrench_fraction", task.margins.wrench_fraction);
+    planner.number("noise_scale", task.margins.noise_scale);
+    planner.number("goal_radius_fraction", task.margins.goal_radius_fraction);
     planner.finish();
     root.finish();
 
@@ -356,6 +375,7 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
         require_finite_entries("goal.position_m", task.goal.goal.position);
         task.goal.validate();
         task.noise.validate();
+        task.contact_spread.validate();
         task.assembly.validate();
         require_positive("planner.time_step_s", scene.plan_time_step_s);
         if (const double ratio = scene.plan_time_step_s / scene.time_step_s;
@@ -366,6 +386,7 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
         task.sampler.validate(scene.time_step_s);
         task.sampler.validate(scene.plan_time_step_s);
         task.planner.validate();
+        task.margins.validate();
         require_positive("planner.time_rate_W", task.time_rate_W);
     } catch (const InvalidInput& e) {
         // The line of the field, else of the nearest enclosing object read.

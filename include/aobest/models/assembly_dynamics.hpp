@@ -7,7 +7,9 @@
 //  1. the set point follows the ramp (`ramp_set_points`);
 //  2. each particle gets -h of Eq. 6 through its own grasp (impedance.hpp);
 //  3. a particle is removed at the first instant (knots included) where h
-//     exceeds the wrench limit, or its state stops being finite;
+//     exceeds the wrench limit, or its state stops being finite (a workspace
+//     may instead run as executed: the particle keeps moving and its peak
+//     wrench is kept, for evaluating plans as a robot runs them);
 //  4. the segment cost is Σ_steps Δt · (l_min + mean over alive particles of
 //     ℓ(p_i)), ℓ evaluated at the start of each step (Eq. 5, rectangle rule).
 //
@@ -73,6 +75,23 @@ public:
 
         [[nodiscard]] std::size_t threads() const noexcept { return pool_ != nullptr ? pool_->size() : 1; }
 
+        /// As executed, for beliefs of `particles` particles: from now on a
+        /// particle whose h passes the wrench limit keeps moving (the robot
+        /// does not watch the limit), and each particle's peak |force| and
+        /// |torque| of h is kept, across segments, until the next call. A
+        /// particle whose state stops being finite is still removed.
+        void run_as_executed(std::size_t particles) {
+            peaks_.assign(particles, WrenchPeak{});
+            as_executed_ = true;
+        }
+        /// Back to the paper's model: a particle is removed at the limit.
+        void run_as_modelled() noexcept {
+            as_executed_ = false;
+            peaks_.clear();
+        }
+        /// Per particle, the peaks met since `run_as_executed`.
+        [[nodiscard]] const std::vector<WrenchPeak>& peaks() const noexcept { return peaks_; }
+
     private:
         friend class AssemblyDynamics;
         template <class F>
@@ -91,6 +110,8 @@ public:
         std::vector<SetPoint> set_points_;   // per step of the current segment, knots included
         std::vector<double> rates_;          // particle-major: rates_[i * steps + k]
         std::vector<std::size_t> removed_at_;  // step of removal, `steps + 1` if never
+        bool as_executed_ = false;
+        std::vector<WrenchPeak> peaks_;        // per particle, while as executed
     };
     using workspace_type = Workspace;
 
@@ -139,6 +160,10 @@ public:
         require_finite_entries("control.end_twist", control.end_twist);
         const std::size_t steps = steps_of(control.duration_s);
         const std::size_t n = from.particle_count();
+        if (ws.as_executed_ && ws.peaks_.size() != n)
+            detail::refuse("workspace.peaks", std::to_string(ws.peaks_.size()) + " particles",
+                           "run_as_executed was given another count than the belief's " + std::to_string(n));
+        check_traits(from);
         to = from;
         ramp_set_points(from.set_point, control, steps, engine_.time_step(), ws.set_points_);
         SegmentOutcome outcome;
@@ -210,14 +235,40 @@ private:
         ws.bodies_per_world_ = bodies;
     }
 
+    // One trait per particle, and contact parameters only where the engine
+    // can give them.
+    void check_traits(const ParticleBelief& belief) const {
+        if (!belief.traits) return;
+        const std::size_t n = belief.particle_count();
+        if (belief.traits->size() != n)
+            detail::refuse("belief.traits", std::to_string(belief.traits->size()) + " entries",
+                           "must hold one per particle, " + std::to_string(n));
+        for (std::size_t i = 0; i < n; ++i) {
+            const ContactMaterial& m = (*belief.traits)[i].material;
+            if (m.nominal()) continue;
+            const std::string field = "belief.traits[" + std::to_string(i) + "].material";
+            if constexpr (MaterialEngine<Engine>)
+                engine_.check_material(m, field);
+            else
+                detail::refuse(field, "set", "this engine gives every body the scene's contact parameters");
+        }
+    }
+
     [[nodiscard]] static bool finite_state(const Particle& p) {
         return p.pose.position.allFinite() && p.pose.orientation.coeffs().allFinite() && p.twist.allFinite();
     }
 
-    // Checks the wrench limit at the particle's current state; on a breach
-    // marks it removed at `step` and returns false.
+    // Checks the wrench limit at the particle's current state (as executed:
+    // records its peak instead); on a breach, or a state that is no longer
+    // finite, marks it removed at `step` and returns false.
     bool check_alive(Particle& p, std::size_t i, std::size_t step, const ImpedanceEvaluation& e, Workspace& ws) const {
-        if (finite_state(p) && e.sample.wrench.allFinite() && !params_.limits.exceeded(e.sample.wrench)) return true;
+        if (finite_state(p) && e.sample.wrench.allFinite()) {
+            if (ws.as_executed_) {
+                ws.peaks_[i].take(e.sample.wrench);
+                return true;
+            }
+            if (!params_.limits.exceeded(e.sample.wrench)) return true;
+        }
         p.alive = false;
         ws.removed_at_[i] = step;
         return false;
@@ -267,7 +318,9 @@ private:
             const std::size_t i = first + body;
             const bool active = i < last && to.particles[i].alive;
             world.set_enabled(body, active);
-            if (active) world.reset_body(body, to.particles[i].pose, to.particles[i].twist);
+            if (!active) continue;
+            if constexpr (MaterialEngine<Engine>) world.set_material(body, to.traits_of(i).material);
+            world.reset_body(body, to.particles[i].pose, to.particles[i].twist);
         }
         double chunk_cost = 0.0;
         for (std::size_t k = 0; k <= steps; ++k) {
@@ -277,7 +330,7 @@ private:
             for (std::size_t i = first; i < last; ++i) {
                 Particle& p = to.particles[i];
                 if (!p.alive) continue;
-                const ImpedanceEvaluation e = impedance_.evaluate(p, ws.set_points_[k]);
+                const ImpedanceEvaluation e = impedance_.evaluate(p, to.grasp_error(i), ws.set_points_[k]);
                 if (!check_alive(p, i, k, e, ws)) {
                     world.set_enabled(i - first, false);
                     ++removed;

@@ -17,33 +17,93 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace aobest {
+
+/// Margins the planner keeps (departures from the paper, all off at 1): it
+/// plans against a stricter problem than the one its plans are judged on, so
+/// that grasps it did not sample still fit.
+struct PlanningMargins {
+    double wrench_fraction = 1.0;       ///< plan with the wrench limit times this, in (0, 1]
+    double noise_scale = 1.0;           ///< draw the planning grasps with the noise times this, > 0
+    double goal_radius_fraction = 1.0;  ///< plan into the goal ball of radius times this, in (0, 1]
+
+    void validate() const {
+        require_in_left_open("planner.wrench_fraction", wrench_fraction, 0.0, 1.0);
+        require_positive("planner.noise_scale", noise_scale);
+        require_in_left_open("planner.goal_radius_fraction", goal_radius_fraction, 0.0, 1.0);
+    }
+};
 
 struct AssemblyTask {
     std::string name;
     Pose start;                  ///< set point at the start (nominal object pose, at rest)
     GoalBallParams goal;
     GraspNoise noise;
+    /// Model uncertainty: each particle's own contact parameters (empty: the
+    /// scene's for all, the paper's model).
+    ContactSpread contact_spread;
     /// How B-EST's N grasps are drawn (Monte-Carlo rollouts are always independent).
     BeliefSampling belief_sampling = BeliefSampling::stratified;
     DofProjection dof = DofProjection::planar3;
     AssemblyParams assembly;
     double time_rate_W = 0.01;   ///< l_min of the spring-work cost
+    PlanningMargins margins;
     PiecewiseLinearVelocityParams sampler;
     Vector6 cell_size = Vector6::Constant(std::numeric_limits<double>::infinity());  ///< per projection axis
     BestParams planner;
 
-    [[nodiscard]] StartDistribution start_distribution() const { return {start, noise, dof}; }
+    /// Where plans are judged: the true start distribution.
+    [[nodiscard]] StartDistribution start_distribution() const { return {start, noise, dof, contact_spread}; }
 
-    /// The N-particle start belief of B-EST, or the one nominal particle of
-    /// standard EST when `nominal` is set.
+    /// The N-particle start belief of B-EST (grasps drawn with the noise
+    /// times `margins.noise_scale`), or the one nominal particle of standard
+    /// EST when `nominal` is set.
     [[nodiscard]] ParticleBelief start_belief(std::size_t particles, std::uint64_t seed, bool nominal = false) const {
         if (nominal) return nominal_start_belief(start);
+        margins.validate();
+        GraspNoise planning_noise = noise;
+        planning_noise.translation_sigma_m *= margins.noise_scale;
+        planning_noise.rotation_sigma_rad *= margins.noise_scale;
         Rng rng(seed);
-        return sample_start_belief(start, noise, dof, particles, rng, belief_sampling);
+        return sample_start_belief(start, planning_noise, dof, particles, rng, belief_sampling, contact_spread);
+    }
+
+    /// The model the planner integrates: the wrench limit times
+    /// `margins.wrench_fraction`. Plans are rolled out on `assembly`.
+    [[nodiscard]] AssemblyParams planning_assembly() const {
+        margins.validate();
+        AssemblyParams params = assembly;
+        params.limits.max_force_N *= margins.wrench_fraction;
+        params.limits.max_torque_Nm *= margins.wrench_fraction;
+        return params;
+    }
+
+    /// The goal the planner plans into: the ball's radius times
+    /// `margins.goal_radius_fraction`. Plans are judged on `goal`.
+    [[nodiscard]] GoalBallParams planning_goal() const {
+        margins.validate();
+        GoalBallParams params = goal;
+        params.radius_m *= margins.goal_radius_fraction;
+        return params;
     }
 };
+
+/// The assembly model of `task` over `engine`, as plans are judged: its
+/// impedance, wrench limit and bounds, and the spring-work cost with the
+/// task's time floor.
+template <ContactEngine Engine>
+[[nodiscard]] AssemblyDynamics<Engine> make_dynamics(Engine engine, const AssemblyTask& task) {
+    return AssemblyDynamics<Engine>(std::move(engine), task.assembly, SpringWork(task.time_rate_W));
+}
+
+/// The model the planner integrates: `make_dynamics` with the task's
+/// planning margins (the wrench limit times `margins.wrench_fraction`).
+template <ContactEngine Engine>
+[[nodiscard]] AssemblyDynamics<Engine> make_planning_dynamics(Engine engine, const AssemblyTask& task) {
+    return AssemblyDynamics<Engine>(std::move(engine), task.planning_assembly(), SpringWork(task.time_rate_W));
+}
 
 using GridCellMap6 = GridCellMap<6>;
 
@@ -61,7 +121,7 @@ template <class Dynamics>
         detail::refuse("planner.directed_share", detail::describe(task.planner.directed_share),
                        "needs finite bounds.min_position_m and bounds.max_position_m to draw targets in");
     dynamics.check_start(start);
-    return AssemblyBest<Dynamics>(dynamics, ParticleGoalBall(task.goal),
+    return AssemblyBest<Dynamics>(dynamics, ParticleGoalBall(task.planning_goal()),
                                   PiecewiseLinearVelocity(task.sampler, dynamics.time_step(), task.assembly.bounds),
                                   GridCellMap6(task.cell_size), std::move(start), task.planner,
                                   Rng::derive_seed(seed, 0xB357));

@@ -26,6 +26,7 @@
 #include "aobest/cost/spring_work.hpp"
 #include "aobest/errors.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace aobest {
@@ -87,6 +88,22 @@ struct WrenchLimits {
     }
 };
 
+/// The largest |force| and |torque| of h a particle has met. A motion broke
+/// the limit at some instant exactly when its peaks break it:
+/// `limits.exceeded(h(t))` for some t ⇔ `peak.exceeds(limits)`.
+struct WrenchPeak {
+    double force_N = 0.0;
+    double torque_Nm = 0.0;
+
+    void take(const Wrench& h) noexcept {
+        force_N = std::max(force_N, h.head<3>().norm());
+        torque_Nm = std::max(torque_Nm, h.tail<3>().norm());
+    }
+    [[nodiscard]] bool exceeds(const WrenchLimits& limits) const noexcept {
+        return force_N > limits.max_force_N || torque_Nm > limits.max_torque_Nm;
+    }
+};
+
 /// h and the controlled frame's twist (for the cost), plus the lever from the
 /// body origin to the controlled frame (for the body wrench).
 struct ImpedanceEvaluation {
@@ -109,9 +126,11 @@ public:
                 z2 * std::sqrt(params.rotational_stiffness_Nm_per_rad * body.principal_inertia_kgm2[k]);
     }
 
-    /// h of Eq. 6 for one particle, with the twist of its controlled frame.
-    [[nodiscard]] ImpedanceEvaluation evaluate(const Particle& particle, const SetPoint& set_point) const {
-        const Pose frame = controlled_frame(particle);
+    /// h of Eq. 6 for one particle of grasp error `grasp_error`, with the
+    /// twist of its controlled frame.
+    [[nodiscard]] ImpedanceEvaluation evaluate(const Particle& particle, const Pose& grasp_error,
+                                               const SetPoint& set_point) const {
+        const Pose frame = controlled_frame(particle, grasp_error);
         ImpedanceEvaluation out;
         out.lever = frame.position - particle.pose.position;
         const Vector3 omega = particle.twist.tail<3>();

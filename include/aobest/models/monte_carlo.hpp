@@ -1,31 +1,91 @@
 #pragma once
 // Monte-Carlo evaluation of a plan (paper, Sec. VI-C): replay its set-point
 // trajectory open loop on M fresh particles drawn from the start distribution
-// with a seed of their own. A rollout succeeds when its particle ends the plan
-// alive (never over the wrench limit) and inside the goal ball at rest.
-// The M rollouts are one M-particle belief: particles are independent, so
-// this is M separate executions, propagated in parallel.
+// with a seed of their own. The M rollouts are one M-particle belief:
+// particles are independent, so this is M separate executions, propagated
+// in parallel.
+//
+// Two readings of a rollout's success:
+//  - strict (the paper's model, and its Monte-Carlo figures): the rollout
+//    fails the moment h passes the wrench limit (the particle is removed);
+//    otherwise it succeeds when it ends inside the goal ball at rest;
+//  - as executed (a robot that does not watch the limit): the plan runs to
+//    its end whatever the wrench; success = inside the goal ball at rest.
+// A rollout that never passes the limit moves the same under both, so one
+// as-executed run with each rollout's peak wrench gives both readings:
+// strict success = as-executed success and a peak within the limit.
 
 #include "aobest/belief/grasp_noise.hpp"
-#include "aobest/concepts/dynamics_backend.hpp"
 #include "aobest/errors.hpp"
+#include "aobest/models/assembly_dynamics.hpp"
 #include "aobest/models/particle_goal_ball.hpp"
 #include "aobest/sampling/set_point_ramp.hpp"
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace aobest {
 
-struct EvaluationResult {
-    std::size_t rollouts = 0;
-    std::size_t successes = 0;
-    std::size_t removed = 0;  ///< rollouts that broke the wrench limit
+/// Which readings an evaluation computes.
+enum class EvaluationSemantics {
+    strict,       ///< the paper's: particles removed at the wrench limit
+    as_executed,  ///< the plan runs to its end whatever the wrench
+    both,         ///< one as-executed run; the strict reading from its peaks
+};
 
-    [[nodiscard]] double success_rate() const noexcept {
-        return rollouts == 0 ? 0.0 : static_cast<double>(successes) / static_cast<double>(rollouts);
+/// "strict", "as-executed" or "both".
+[[nodiscard]] constexpr std::string_view to_string(EvaluationSemantics s) noexcept {
+    switch (s) {
+        case EvaluationSemantics::strict: return "strict";
+        case EvaluationSemantics::as_executed: return "as-executed";
+        case EvaluationSemantics::both: break;
     }
+    return "both";
+}
+
+/// One rollout of an evaluation: its grasp, and how it ended.
+struct RolloutRecord {
+    Pose grasp_error;      ///< the fresh grasp E
+    WrenchPeak peak;       ///< as executed: the largest |f| and |τ| of h met (strict: not kept)
+    /// the first segment by whose end the strict reading had removed the
+    /// rollout (h past the wrench limit); none if it never did
+    std::optional<std::size_t> over_limit_segment;
+    double goal_distance_m = 0.0;  ///< d(x_o, x_goal) at the end
+    bool at_rest = false;          ///< within the goal's rest speeds at the end
+    bool assembled = false;        ///< alive, at rest and in the goal ball at the end
+};
+
+struct EvaluationResult {
+    EvaluationSemantics semantics = EvaluationSemantics::both;
+    std::size_t rollouts = 0;
+    /// strict: never over the wrench limit and in the goal at rest at the end
+    std::size_t successes = 0;
+    /// as executed: in the goal at rest at the end, whatever the wrench met
+    std::size_t successes_as_executed = 0;
+    /// rollouts removed in the strict reading: h passed the wrench limit at
+    /// some instant (or, rarely, the state stopped being finite)
+    std::size_t over_limit = 0;
+    /// per rollout, in the order of the draws
+    std::vector<RolloutRecord> records;
+
+    [[nodiscard]] bool has_strict() const noexcept { return semantics != EvaluationSemantics::as_executed; }
+    [[nodiscard]] bool has_as_executed() const noexcept { return semantics != EvaluationSemantics::strict; }
+    /// The strict success rate (NaN when not computed).
+    [[nodiscard]] double success_rate() const noexcept { return has_strict() ? rate(successes) : nan(); }
+    /// The as-executed success rate (NaN when not computed).
+    [[nodiscard]] double success_rate_as_executed() const noexcept {
+        return has_as_executed() ? rate(successes_as_executed) : nan();
+    }
+
+private:
+    [[nodiscard]] double rate(std::size_t count) const noexcept {
+        return rollouts == 0 ? 0.0 : static_cast<double>(count) / static_cast<double>(rollouts);
+    }
+    [[nodiscard]] static double nan() noexcept { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 /// Start distribution of an evaluation: the same as the planner's.
@@ -33,28 +93,58 @@ struct StartDistribution {
     Pose set_point;
     GraspNoise noise;
     DofProjection dof = DofProjection::planar3;
+    ContactSpread contact;  ///< each rollout's contact parameters (empty: the scene's)
 };
 
-template <DynamicsBackend Dynamics>
-    requires std::same_as<typename Dynamics::belief_type, ParticleBelief> &&
-             std::same_as<typename Dynamics::control_type, SetPointRamp>
-EvaluationResult evaluate_plan(const Dynamics& dynamics, const std::vector<SetPointRamp>& controls,
-                               const StartDistribution& start, const ParticleGoalBall& goal, std::size_t rollouts,
-                               std::uint64_t seed, typename Dynamics::workspace_type& workspace) {
+template <ContactEngine Engine, class Cost>
+EvaluationResult evaluate_plan(const AssemblyDynamics<Engine, Cost>& dynamics,
+                               const std::vector<SetPointRamp>& controls, const StartDistribution& start,
+                               const ParticleGoalBall& goal, std::size_t rollouts, std::uint64_t seed,
+                               typename AssemblyDynamics<Engine, Cost>::workspace_type& workspace,
+                               EvaluationSemantics semantics = EvaluationSemantics::both) {
     require_nonzero_count("rollouts", rollouts);
     Rng rng(seed);
-    ParticleBelief belief = sample_start_belief(start.set_point, start.noise, start.dof, rollouts, rng);
+    ParticleBelief belief = sample_start_belief(start.set_point, start.noise, start.dof, rollouts, rng,
+                                                BeliefSampling::independent, start.contact);
     ParticleBelief next;
-    for (const auto& u : controls) {
-        dynamics.propagate(belief, u, next, workspace);
+    const bool executed = semantics != EvaluationSemantics::strict;
+    // The workspace goes back to the paper's model however this ends.
+    struct Modelled {
+        typename AssemblyDynamics<Engine, Cost>::workspace_type& ws;
+        ~Modelled() { ws.run_as_modelled(); }
+    } restore{workspace};
+    if (executed) workspace.run_as_executed(rollouts);
+    const WrenchLimits& limits = dynamics.params().limits;
+    std::vector<RolloutRecord> records(rollouts);
+    for (std::size_t i = 0; i < rollouts; ++i) records[i].grasp_error = belief.grasp_error(i);
+    for (std::size_t segment = 0; segment < controls.size(); ++segment) {
+        dynamics.propagate(belief, controls[segment], next, workspace);
         std::swap(belief, next);
+        for (std::size_t i = 0; i < rollouts; ++i) {
+            RolloutRecord& r = records[i];
+            if (r.over_limit_segment) continue;
+            // Removed in the strict reading: by the limit, or by a state that
+            // stopped being finite (which removes as executed too).
+            if (!belief.particles[i].alive || (executed && workspace.peaks()[i].exceeds(limits)))
+                r.over_limit_segment = segment;
+        }
     }
     EvaluationResult result;
+    result.semantics = semantics;
     result.rollouts = rollouts;
-    for (const auto& p : belief.particles) {
-        result.successes += goal.reached(p) ? 1U : 0U;
-        result.removed += p.alive ? 0U : 1U;
+    for (std::size_t i = 0; i < rollouts; ++i) {
+        const Particle& p = belief.particles[i];
+        RolloutRecord& r = records[i];
+        if (executed) r.peak = workspace.peaks()[i];
+        r.goal_distance_m = goal.distance(p);
+        r.at_rest = goal.at_rest(p.twist);
+        r.assembled = goal.reached(p);
+        const bool within = !r.over_limit_segment;
+        result.over_limit += within ? 0U : 1U;
+        result.successes += r.assembled && within ? 1U : 0U;
+        result.successes_as_executed += executed && r.assembled ? 1U : 0U;
     }
+    result.records = std::move(records);
     return result;
 }
 

@@ -51,8 +51,17 @@ public:
 
     /// One particle is alive, at rest and inside the ball.
     [[nodiscard]] bool reached(const Particle& p) const {
-        return p.alive && at_rest(p.twist) &&
-               pose_distance(p.pose, params_.goal, params_.rotation_length_m) < params_.radius_m;
+        return p.alive && at_rest(p.twist) && distance(p) < params_.radius_m;
+    }
+
+    /// d(x_o, x_goal) of one particle's object, alive or not (m).
+    [[nodiscard]] double distance(const Particle& p) const {
+        return pose_distance(p.pose, params_.goal, params_.rotation_length_m);
+    }
+
+    /// Within the rest speeds.
+    [[nodiscard]] bool at_rest(const Twist& t) const {
+        return t.head<3>().norm() <= params_.rest_speed_mps && t.tail<3>().norm() <= params_.rest_angular_speed_radps;
     }
 
     [[nodiscard]] bool contains(const ParticleBelief& belief) const {
@@ -97,10 +106,6 @@ public:
     [[nodiscard]] const GoalBallParams& params() const noexcept { return params_; }
 
 private:
-    [[nodiscard]] bool at_rest(const Twist& t) const {
-        return t.head<3>().norm() <= params_.rest_speed_mps && t.tail<3>().norm() <= params_.rest_angular_speed_radps;
-    }
-
     GoalBallParams params_;
 };
 

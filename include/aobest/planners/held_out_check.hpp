@@ -10,11 +10,18 @@
 // tree after a candidate below `min_success`: a kept tree's later solutions
 // are near-copies of the rejected one. When the budget ends first, the
 // candidate with the best held-out success is returned.
+//
+// M held-out grasps measure a success rate only so well: a plan that truly
+// succeeds 90 % of the time passes 45 of 50 grasps... or 48. With a
+// confidence (`HeldOutRule::z` > 0) a candidate passes when the lower end of
+// the Wilson score interval of its rate reaches `min_success`, not the raw
+// rate; candidates are then ranked by that lower end.
 
 #include "aobest/concepts/feasible_planner.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/planners/termination.hpp"
 
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <limits>
@@ -32,14 +39,52 @@ struct HeldOutResult {
     [[nodiscard]] bool solved() const noexcept { return best.solved(); }
 };
 
+/// When a candidate passes.
+struct HeldOutRule {
+    double min_success = 0.96;  ///< in (0, 1]
+    /// > 0: pass on the lower end of the Wilson interval at z standard
+    /// normal quantiles (1.645: one-sided 95 %); 0: on the raw rate
+    double z = 0.0;
+    std::size_t trials = 0;  ///< held-out grasps per candidate, >= 1 when z > 0
+
+    void validate() const {
+        require_in_left_open("held_out.min_success", min_success, 0.0, 1.0);
+        require_non_negative("held_out.z", z);
+        if (z > 0.0) require_nonzero_count("held_out.trials", trials);
+    }
+};
+
+/// The lower end of the Wilson score interval of a success rate measured on
+/// `trials` trials, at `z` standard normal quantiles (z = 0: the rate).
+[[nodiscard]] inline double wilson_lower_bound(double rate, std::size_t trials, double z) {
+    if (z == 0.0) return rate;
+    const double n = static_cast<double>(trials);
+    const double z2n = z * z / n;
+    const double centre = rate + 0.5 * z2n;
+    const double spread = z * std::sqrt(rate * (1.0 - rate) / n + 0.25 * z2n / n);
+    return std::max(0.0, (centre - spread) / (1.0 + z2n));
+}
+
 /// `success_of(plan)` returns the plan's success rate in [0, 1] on the
 /// held-out grasps. Ties keep the earlier candidate.
 template <FeasiblePlanner Planner, class SuccessOf>
     requires std::invocable<SuccessOf&, const typename Planner::plan_type&>
 HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& planner, Termination& stop,
                                                                        SuccessOf&& success_of, double min_success) {
-    require_in_left_open("held_out.min_success", min_success, 0.0, 1.0);
+    return plan_until_held_out_success(planner, stop, std::forward<SuccessOf>(success_of),
+                                       HeldOutRule{.min_success = min_success});
+}
+
+/// As above, passing candidates by `rule`; `best_success` is then the raw
+/// rate of the best-ranked candidate.
+template <FeasiblePlanner Planner, class SuccessOf>
+    requires std::invocable<SuccessOf&, const typename Planner::plan_type&>
+HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& planner, Termination& stop,
+                                                                       SuccessOf&& success_of,
+                                                                       const HeldOutRule& rule) {
+    rule.validate();
     HeldOutResult<typename Planner::plan_type> result;
+    double best_score = -1.0;
     while (!stop.reached(planner.iterations())) {
         auto candidate = planner.plan(stop);
         if (!candidate.solved()) {
@@ -50,11 +95,13 @@ HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& 
         if (!(success >= 0.0 && success <= 1.0))
             detail::refuse("held-out success", detail::describe(success), "must lie in [0, 1]");
         ++result.candidates;
-        if (result.candidates == 1 || success > result.best_success) {
+        const double score = wilson_lower_bound(success, rule.trials, rule.z);
+        if (score > best_score) {
             result.best = std::move(candidate);
             result.best_success = success;
+            best_score = score;
         }
-        if (result.best_success >= min_success) {
+        if (best_score >= rule.min_success) {
             result.passed = true;
             break;
         }

@@ -8,6 +8,7 @@ using aobest::bullet::BulletEngine;
 
 static_assert(aobest::ContactEngine<BulletEngine>);
 static_assert(aobest::DynamicsBackend<aobest::AssemblyDynamics<BulletEngine>>);
+static_assert(aobest::MaterialEngine<BulletEngine>);
 
 template <aobest::DofProjection Dof>
 struct BulletFixture {

@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -86,4 +87,20 @@ TEST_CASE("Peg-5D on Simbody: the FreeLine body never spins about its own axis")
 TEST_CASE("The Simbody scene of a scene file refuses meshes, naming the field") {
     const SceneFile meshes = load_scene_file(std::string(AOBEST_SCENE_DIR) + "/peg-3d-mesh.json");
     CHECK_THROWS_WITH_AS((void)simbody::scene_from(meshes), doctest::Contains("meshes"), InvalidInput);
+}
+
+TEST_CASE("The Simbody scene of a scene file refuses contact spread, which its bodies cannot take") {
+    SceneFile file = peg_file();
+    const SimbodyDynamics model = dynamics(file, 1);
+    ParticleBelief b = file.task.start_belief(2, 1);
+    file.task.contact_spread.friction = Bounds{0.2, 0.4};
+    CHECK_THROWS_WITH_AS((void)simbody::scene_from(file), doctest::Contains("contact_spread"), InvalidInput);
+    // A belief asking for its own contact is refused by the model too, naming the particle.
+    auto traits = *b.traits;
+    traits[1].material.friction = 0.35;
+    b.traits = std::make_shared<const std::vector<ParticleTraits>>(traits);
+    auto ws = model.make_workspace();
+    ParticleBelief next;
+    CHECK_THROWS_WITH_AS(model.propagate(b, SetPointRamp{Twist::Zero(), 0.01}, next, ws),
+                         doctest::Contains("belief.traits[1].material"), InvalidInput);
 }

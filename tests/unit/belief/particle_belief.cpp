@@ -1,3 +1,4 @@
+#include "aobest/belief/contact_spread.hpp"
 #include "aobest/belief/grasp_noise.hpp"
 #include "aobest/belief/particle_belief.hpp"
 
@@ -5,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 using namespace aobest;
@@ -38,15 +40,17 @@ TEST_CASE("start particles carry Gaussian grasp errors of the given sigma on the
     Rng rng(9);
     const ParticleBelief b = sample_start_belief(start, noise, DofProjection::planar3, 20000, rng);
     double sx = 0, sz = 0, sr = 0, y = 0;
-    for (const auto& p : b.particles) {
-        const Vector3 r = rotation_log(p.grasp_error.orientation);
-        sx += p.grasp_error.position.x() * p.grasp_error.position.x();
-        sz += p.grasp_error.position.z() * p.grasp_error.position.z();
+    for (std::size_t i = 0; i < b.particle_count(); ++i) {
+        const Pose& e = b.grasp_error(i);
+        const Vector3 r = rotation_log(e.orientation);
+        sx += e.position.x() * e.position.x();
+        sz += e.position.z() * e.position.z();
         sr += r.y() * r.y();
-        y += std::abs(p.grasp_error.position.y()) + std::abs(r.x()) + std::abs(r.z());
+        y += std::abs(e.position.y()) + std::abs(r.x()) + std::abs(r.z());
         // Each particle starts with its controlled frame on the set point.
-        REQUIRE(pose_distance(controlled_frame(p), start, 1.0) < 1e-12);
-        REQUIRE(p.twist.isZero(0.0));
+        REQUIRE(pose_distance(b.controlled_frame(i), start, 1.0) < 1e-12);
+        REQUIRE(b.particles[i].twist.isZero(0.0));
+        REQUIRE(b.traits_of(i).material.nominal());
     }
     const double n = static_cast<double>(b.particle_count());
     CHECK(std::sqrt(sx / n) == doctest::Approx(0.0025).epsilon(0.03));
@@ -59,7 +63,8 @@ TEST_CASE("the nominal belief of standard EST is one particle with the nominal g
     const Pose start{Vector3(0.0, 0.0, 0.1), Eigen::Quaterniond::Identity()};
     const ParticleBelief b = nominal_start_belief(start);
     REQUIRE(b.particle_count() == 1);
-    CHECK(pose_distance(b.particles[0].grasp_error, Pose{}, 1.0) == 0.0);
+    CHECK(pose_distance(b.grasp_error(0), Pose{}, 1.0) == 0.0);
+    CHECK(b.traits_of(0).material.nominal());
     CHECK(pose_distance(b.particles[0].pose, start, 1.0) == 0.0);
 }
 
@@ -86,16 +91,17 @@ TEST_CASE("a stratified belief puts exactly one particle in each of the N equipr
         for (int axis = 0; axis < 5; ++axis) {
             CAPTURE(axis);
             std::vector<int> hits(n, 0);
-            for (const auto& p : b.particles) {
-                const double value = axis < 3 ? p.grasp_error.position[axis] / noise.translation_sigma_m
-                                              : rotation_log(p.grasp_error.orientation)[axis - 3] / noise.rotation_sigma_rad;
+            for (std::size_t i = 0; i < n; ++i) {
+                const Pose& e = b.grasp_error(i);
+                const double value = axis < 3 ? e.position[axis] / noise.translation_sigma_m
+                                              : rotation_log(e.orientation)[axis - 3] / noise.rotation_sigma_rad;
                 const double cdf = 0.5 * std::erfc(-value / std::sqrt(2.0));
                 ++hits[std::min(n - 1, static_cast<std::size_t>(cdf * static_cast<double>(n)))];
-                REQUIRE(pose_distance(controlled_frame(p), start, 1.0) < 1e-12);
+                REQUIRE(pose_distance(b.controlled_frame(i), start, 1.0) < 1e-12);
             }
             for (const int h : hits) CHECK(h == 1);
         }
-        for (const auto& p : b.particles) CHECK(rotation_log(p.grasp_error.orientation).z() == 0.0);
+        for (std::size_t i = 0; i < n; ++i) CHECK(rotation_log(b.grasp_error(i).orientation).z() == 0.0);
     }
 }
 
@@ -107,12 +113,96 @@ TEST_CASE("stratified draws are still draws of the noise: the spread over many b
     for (int k = 0; k < 2000; ++k) {
         const ParticleBelief b =
             sample_start_belief(Pose{}, noise, DofProjection::planar3, 10, rng, BeliefSampling::stratified);
-        for (const auto& p : b.particles) {
-            sx += p.grasp_error.position.x() * p.grasp_error.position.x();
-            sr += rotation_log(p.grasp_error.orientation).y() * rotation_log(p.grasp_error.orientation).y();
+        for (std::size_t i = 0; i < b.particle_count(); ++i) {
+            const Pose& e = b.grasp_error(i);
+            sx += e.position.x() * e.position.x();
+            sr += rotation_log(e.orientation).y() * rotation_log(e.orientation).y();
             ++count;
         }
     }
     CHECK(std::sqrt(sx / static_cast<double>(count)) == doctest::Approx(0.0025).epsilon(0.02));
     CHECK(std::sqrt(sr / static_cast<double>(count)) == doctest::Approx(0.015).epsilon(0.02));
+}
+
+TEST_CASE("beliefs that descend from one start share one table of traits") {
+    Rng rng(2);
+    const ParticleBelief a = sample_start_belief(Pose{}, GraspNoise{}, DofProjection::planar3, 10, rng);
+    const ParticleBelief b = a;
+    REQUIRE(a.traits);
+    CHECK(a.traits.get() == b.traits.get());
+    CHECK(a.traits->size() == 10);
+}
+
+TEST_CASE("bitwise equality sees a grasp or a contact parameter that differs") {
+    Rng rng(1);
+    const ParticleBelief a = sample_start_belief(Pose{}, GraspNoise{}, DofProjection::planar3, 3, rng);
+    ParticleBelief b = a;
+    auto traits = *a.traits;
+    traits[2].grasp_error.position.x() = std::nextafter(traits[2].grasp_error.position.x(), 1.0);
+    b.traits = std::make_shared<const std::vector<ParticleTraits>>(traits);
+    CHECK_FALSE(bitwise_equal(a, b));
+    traits = *a.traits;
+    traits[1].material.friction = 0.3;
+    b.traits = std::make_shared<const std::vector<ParticleTraits>>(traits);
+    CHECK_FALSE(bitwise_equal(a, b));
+    b.traits = std::make_shared<const std::vector<ParticleTraits>>(*a.traits);
+    CHECK(bitwise_equal(a, b));
+}
+
+TEST_CASE("contact spread: each parameter within its bounds, one per stratum when stratified") {
+    ContactSpread spread;
+    spread.friction = Bounds{0.2, 0.6};
+    spread.stiffness_N_per_m = Bounds{1e4, 1e6};
+    spread.damping_Ns_per_m = Bounds{10.0, 30.0};
+    Rng rng(5);
+    const ParticleBelief b = sample_start_belief(Pose{}, GraspNoise{}, DofProjection::planar3, 8, rng,
+                                                 BeliefSampling::stratified, spread);
+    std::vector<int> friction_hits(8, 0), stiffness_hits(8, 0);
+    for (std::size_t i = 0; i < 8; ++i) {
+        const ContactMaterial& m = b.traits_of(i).material;
+        REQUIRE(m.friction);
+        REQUIRE(m.stiffness_N_per_m);
+        REQUIRE(m.damping_Ns_per_m);
+        CHECK(*m.friction >= 0.2);
+        CHECK(*m.friction < 0.6);
+        CHECK(*m.damping_Ns_per_m >= 10.0);
+        CHECK(*m.damping_Ns_per_m < 30.0);
+        ++friction_hits[static_cast<std::size_t>((*m.friction - 0.2) / 0.4 * 8.0)];
+        // log-uniform: strata are equal in log(stiffness)
+        ++stiffness_hits[static_cast<std::size_t>((std::log10(*m.stiffness_N_per_m) - 4.0) / 2.0 * 8.0)];
+    }
+    for (std::size_t k = 0; k < 8; ++k) {
+        CHECK(friction_hits[k] == 1);
+        CHECK(stiffness_hits[k] == 1);
+    }
+}
+
+TEST_CASE("contact spread: no spread draws nothing, so the grasps are those of a belief without it") {
+    Rng with(3), without(3);
+    ContactSpread friction_only;
+    friction_only.friction = Bounds{0.1, 0.5};
+    const ParticleBelief a = sample_start_belief(Pose{}, GraspNoise{}, DofProjection::planar3, 6, with,
+                                                 BeliefSampling::stratified, friction_only);
+    const ParticleBelief b =
+        sample_start_belief(Pose{}, GraspNoise{}, DofProjection::planar3, 6, without, BeliefSampling::stratified);
+    for (std::size_t i = 0; i < 6; ++i) {
+        CHECK(pose_distance(a.grasp_error(i), b.grasp_error(i), 1.0) == 0.0);
+        CHECK(a.traits_of(i).material.friction.has_value());
+        CHECK(b.traits_of(i).material.nominal());
+    }
+}
+
+TEST_CASE("contact spread: bounds that make no sense are refused by name") {
+    ContactSpread s;
+    s.friction = Bounds{0.5, 0.2};
+    CHECK_THROWS_WITH(s.validate(), doctest::Contains("contact_spread.friction.max"));
+    s.friction = Bounds{-0.1, 0.2};
+    CHECK_THROWS_WITH(s.validate(), doctest::Contains("contact_spread.friction.min"));
+    s.friction.reset();
+    s.stiffness_N_per_m = Bounds{0.0, 1e5};
+    s.damping_Ns_per_m = Bounds{1.0, 2.0};
+    CHECK_THROWS_WITH(s.validate(), doctest::Contains("contact_spread.stiffness_N_per_m.min"));
+    s.stiffness_N_per_m = Bounds{1e4, 1e5};
+    s.damping_Ns_per_m.reset();
+    CHECK_THROWS_WITH(s.validate(), doctest::Contains("contact_spread.damping_Ns_per_m"));
 }

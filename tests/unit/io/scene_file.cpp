@@ -149,3 +149,89 @@ TEST_CASE("the analytic backend refuses a scene with meshes, naming the field") 
     CHECK_THROWS_WITH_AS((void)analytic::scene_from(load_scene_file(shipped("peg-3d-mesh"))),
                          doctest::Contains("the analytic backend takes boxes only"), InvalidInput);
 }
+
+TEST_CASE("contact_spread gives each particle its own contact parameters, drawn within the bounds given") {
+    std::string text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact_spread\": {\"friction\": [0.2, 0.5], \"stiffness_N_per_m\": [1e4, 1e6], "
+                                 "\"damping_Ns_per_m\": [50, 100]}\n");
+    const SceneFile file = read_scene(json::parse(text, "spread.json"), "spread.json");
+    REQUIRE(file.task.contact_spread.friction);
+    CHECK(file.task.contact_spread.friction->min == 0.2);
+    CHECK(file.task.contact_spread.friction->max == 0.5);
+    CHECK(file.task.contact_spread.stiffness_N_per_m->max == 1e6);
+    const ParticleBelief b = file.task.start_belief(6, 1);
+    for (std::size_t i = 0; i < 6; ++i) {
+        const ContactMaterial& m = b.traits_of(i).material;
+        REQUIRE(m.friction);
+        CHECK(*m.friction >= 0.2);
+        CHECK(*m.friction <= 0.5);
+    }
+    // The evaluation's fresh grasps come from the same distribution.
+    CHECK(file.task.start_distribution().contact.friction->max == 0.5);
+    // Without the member, every particle has the scene's contact.
+    const SceneFile plain = read_scene(json::parse(minimal, "plain.json"), "plain.json");
+    CHECK(plain.task.contact_spread.empty());
+    CHECK(plain.task.start_belief(3, 1).traits_of(2).material.nominal());
+}
+
+TEST_CASE("contact_spread's errors name the field, the file and line") {
+    std::string text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact_spread\": {\"friction\": [0.5, 0.2]}\n");
+    CHECK(refusal(text) == "aobest: contact_spread.friction.max: value 0.2 must be >= contact_spread.friction.min = "
+                           "0.5 (bad.json:7)");
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact_spread\": {\"friction\": 0.3}\n");
+    CHECK(refusal(text) ==
+          "aobest: contact_spread.friction: value 0.3 must be an array [min, max] of 2 numbers (bad.json:7)");
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact_spread\": {\"stiffness_N_per_m\": [1e4, 1e5]}\n");
+    CHECK(refusal(text).find("contact_spread.damping_Ns_per_m: value missing") != std::string::npos);
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact_spread\": {\"frction\": [0.1, 0.2]}\n");
+    CHECK(refusal(text).find("contact_spread.frction: value") != std::string::npos);
+}
+
+TEST_CASE("planning margins: the planner's problem is stricter, the judged one unchanged") {
+    std::string text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"wrench_fraction\": 0.8, \"noise_scale\": 2, "
+                                 "\"goal_radius_fraction\": 0.5},\n  \"goal\": {\"radius_m\": 0.002}\n");
+    const SceneFile file = read_scene(json::parse(text, "margins.json"), "margins.json");
+    const AssemblyTask& task = file.task;
+    CHECK(task.planning_assembly().limits.max_force_N == doctest::Approx(0.8 * task.assembly.limits.max_force_N));
+    CHECK(task.planning_assembly().limits.max_torque_Nm == doctest::Approx(0.8 * task.assembly.limits.max_torque_Nm));
+    CHECK(task.planning_goal().radius_m == doctest::Approx(0.001));
+    CHECK(task.goal.radius_m == 0.002);
+    // The same draws, twice as far out; the judged distribution keeps the file's noise.
+    AssemblyTask unscaled = task;
+    unscaled.margins.noise_scale = 1.0;
+    const ParticleBelief wide = task.start_belief(5, 4);
+    const ParticleBelief plain = unscaled.start_belief(5, 4);
+    for (std::size_t i = 0; i < 5; ++i)
+        CHECK(wide.grasp_error(i).position.x() == doctest::Approx(2.0 * plain.grasp_error(i).position.x()));
+    CHECK(task.start_distribution().noise.translation_sigma_m == unscaled.noise.translation_sigma_m);
+    // The defaults are the paper's problem.
+    const AssemblyTask paper = read_scene(json::parse(minimal, "plain.json"), "plain.json").task;
+    CHECK(paper.planning_assembly().limits.max_force_N == paper.assembly.limits.max_force_N);
+    CHECK(paper.planning_goal().radius_m == paper.goal.radius_m);
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"wrench_fraction\": 1.5}\n");
+    CHECK(refusal(text) == "aobest: planner.wrench_fraction: value 1.5 must lie in (0, 1] (bad.json:7)");
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"noise_scale\": 0}\n");
+    CHECK(refusal(text).find("planner.noise_scale: value 0 must be > 0") != std::string::npos);
+}
+
+TEST_CASE("planner.time_rate_W reaches the cost of the dynamics made from the task") {
+    std::string text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"planner\": {\"time_rate_W\": 0.5}\n");
+    const SceneFile file = read_scene(json::parse(text, "rate.json"), "rate.json");
+    const auto dynamics = make_dynamics(analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task);
+    CHECK(dynamics.cost().time_rate() == 0.5);
+    CHECK(make_planning_dynamics(analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task).cost().time_rate() ==
+          0.5);
+    // Holding still in free space costs the time floor alone: 0.5 J/s for 0.1 s.
+    auto ws = dynamics.make_workspace();
+    ParticleBelief next;
+    const SegmentOutcome o = dynamics.propagate(file.task.start_belief(2, 1), hold(0.1), next, ws);
+    CHECK(o.cost == doctest::Approx(0.05));
+}

@@ -3,6 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 using namespace aobest;
 using namespace aobest::test;
@@ -47,9 +49,9 @@ TEST_CASE("in free space the grasp spread persists: each object follows the set 
     const ParticleBelief end = run(dyn, start, {{v, 0.4}, {v, 0.4}, hold(0.3), hold(1.0)});
     CHECK(spread(end, 0) == doctest::Approx(spread(start, 0)).epsilon(0.01));
     CHECK(spread(end, 2) == doctest::Approx(spread(start, 2)).epsilon(0.01));
-    for (const auto& p : end.particles) {
+    for (std::size_t i = 0; i < end.particle_count(); ++i) {
         // Every particle rests at set point ∘ E_i, i.e. keeps its offset.
-        CHECK(pose_distance(p.pose, compose(end.set_point.pose, p.grasp_error), 0.02) < 1e-4);
+        CHECK(pose_distance(end.particles[i].pose, compose(end.set_point.pose, end.grasp_error(i)), 0.02) < 1e-4);
     }
     CHECK(end.set_point.pose.position.x() > 0.015);
 }
@@ -100,10 +102,12 @@ TEST_CASE("a particle over the wrench limit is removed, the others go on") {
     const AnalyticDynamics dyn = peg_dynamics(floor);
     ParticleBelief b = noisy_start(1, 0.0);
     b.particles.push_back(b.particles[0]);
-    // The second object hangs 100 mm lower in its grasp... higher: its grasp
-    // error lifts it, so it meets no floor within the segment.
+    // The second object sits 100 mm higher in its grasp: its grasp error
+    // lifts it, so it meets no floor within the segment.
     b.particles[1].pose.position.z() += 0.1;
-    b.particles[1].grasp_error.position.z() += 0.1;
+    ParticleTraits higher = b.traits_of(0);
+    higher.grasp_error.position.z() += 0.1;
+    b.traits = std::make_shared<const std::vector<ParticleTraits>>(std::vector{b.traits_of(0), higher});
     Twist down = Twist::Zero();
     down[2] = -0.2;
     // The set point sinks 50 mm, 45 mm below where the floor stops the first
@@ -164,4 +168,100 @@ TEST_CASE("durations must be whole time steps, set points must stay in bounds") 
     v[0] = 0.05;
     CHECK_FALSE(dyn.propagate(b, {v, 0.5}, next, ws).in_bounds);  // ends at x = 12.5 mm
     CHECK(dyn.propagate(b, {v, 0.2}, next, ws).in_bounds);        // ends at x = 5 mm
+}
+
+namespace {
+
+// Three particles with the nominal grasp, resting 10 mm above a floor, each
+// with the contact parameters given (unset: the scene's).
+ParticleBelief with_materials(const std::vector<ContactMaterial>& materials) {
+    ParticleBelief b;
+    auto traits = std::make_shared<std::vector<ParticleTraits>>();
+    for (const ContactMaterial& m : materials) {
+        b.particles.push_back(Particle{});
+        traits->push_back({Pose{}, m});
+    }
+    b.traits = std::move(traits);
+    return b;
+}
+
+// The set point sinks 20 mm (the part meets the floor after 10 mm and is
+// pressed with about 10 N), then slides 20 mm along x and holds.
+std::vector<SetPointRamp> press_and_slide() {
+    Twist down = Twist::Zero();
+    down[2] = -0.1;
+    Twist along = Twist::Zero();
+    along[0] = 0.1;
+    return {{down, 0.2}, hold(0.2), {along, 0.2}, hold(0.2), hold(0.3)};
+}
+
+}  // namespace
+
+TEST_CASE("model uncertainty: each particle slides with its own friction") {
+    const AnalyticDynamics dyn = peg_dynamics(-0.035);
+    ContactMaterial slippery, sticky;
+    slippery.friction = 0.1;
+    sticky.friction = 0.9;
+    const ParticleBelief end = run(dyn, with_materials({slippery, {}, sticky}), press_and_slide());
+    for (const auto& p : end.particles) REQUIRE(p.alive);
+    const double slippery_x = end.particles[0].pose.position.x();
+    const double nominal_x = end.particles[1].pose.position.x();
+    const double sticky_x = end.particles[2].pose.position.x();
+    // The spring drags each part until it pulls μ N: a lag of μ N / K.
+    CHECK(slippery_x > nominal_x + 1e-3);
+    CHECK(nominal_x > sticky_x + 3e-3);
+    CHECK(slippery_x == doctest::Approx(0.02 - 0.1 * 10.0 / 1000.0).epsilon(0.1));
+    // A particle without its own material moves as one in a belief without traits.
+    ParticleBelief plain;
+    plain.particles.push_back(Particle{});
+    const ParticleBelief plain_end = run(dyn, plain, press_and_slide());
+    CHECK(plain_end.particles[0].pose.position.x() == nominal_x);
+}
+
+TEST_CASE("model uncertainty: a softer contact lets the part sink deeper under the same press") {
+    const AnalyticDynamics dyn = peg_dynamics(-0.035);
+    ContactMaterial soft;
+    soft.stiffness_N_per_m = 1e4;
+    soft.damping_Ns_per_m = 150.0;
+    Twist down = Twist::Zero();
+    down[2] = -0.1;
+    const ParticleBelief end = run(dyn, with_materials({{}, soft}), {{down, 0.2}, hold(0.2), hold(0.5)});
+    // 10 N over 1e4 N/m is 1 mm of overlap; over the scene's 1e6 N/m, 10 µm.
+    const double sink = end.particles[0].pose.position.z() - end.particles[1].pose.position.z();
+    CHECK(sink == doctest::Approx(1e-3 - 1e-5).epsilon(0.15));
+}
+
+TEST_CASE("model uncertainty: a body keeps no material of the particle it simulated before") {
+    const AnalyticDynamics dyn = peg_dynamics(-0.035);
+    ContactMaterial sticky;
+    sticky.friction = 0.9;
+    auto ws = dyn.make_workspace();
+    ParticleBelief next;
+    const auto controls = press_and_slide();
+    ParticleBelief b = with_materials({sticky});
+    for (const auto& u : controls) {
+        dyn.propagate(b, u, next, ws);
+        std::swap(b, next);
+    }
+    // The same workspace (and world) now runs a particle of the scene's contact.
+    ParticleBelief plain;
+    plain.particles.push_back(Particle{});
+    for (const auto& u : controls) {
+        dyn.propagate(plain, u, next, ws);
+        std::swap(plain, next);
+    }
+    CHECK(plain.particles[0].pose.position.x() == run(dyn, with_materials({{}}), controls).particles[0].pose.position.x());
+}
+
+TEST_CASE("model uncertainty: a table of traits that does not match the particles is refused") {
+    const AnalyticDynamics dyn = peg_dynamics();
+    ParticleBelief b = with_materials({{}, {}});
+    b.particles.push_back(Particle{});
+    auto ws = dyn.make_workspace();
+    ParticleBelief next;
+    CHECK_THROWS_WITH(dyn.propagate(b, hold(0.1), next, ws), doctest::Contains("belief.traits"));
+    ContactMaterial bad;
+    bad.friction = -0.2;
+    CHECK_THROWS_WITH(dyn.propagate(with_materials({bad}), hold(0.1), next, ws),
+                      doctest::Contains("belief.traits[0].material.friction"));
 }

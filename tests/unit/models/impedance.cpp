@@ -22,7 +22,7 @@ TEST_CASE("h is Eq. 1: stiffness times pose error plus damping times twist error
     p.pose = {Vector3(0.01, 0.0, -0.002), rotation_about_y(0.05)};
     p.twist << 0.1, 0, 0, 0, 0.2, 0;
     SetPoint sp;
-    const ImpedanceEvaluation e = imp.evaluate(p, sp);
+    const ImpedanceEvaluation e = imp.evaluate(p, Pose{}, sp);
     CHECK(e.sample.wrench[0] == doctest::Approx(1000.0 * 0.01 + imp.translational_damping() * 0.1));
     CHECK(e.sample.wrench[2] == doctest::Approx(1000.0 * -0.002));
     CHECK(e.sample.wrench[4] == doctest::Approx(60.0 * 0.05 + imp.rotational_damping_body()[1] * 0.2));
@@ -34,14 +34,14 @@ TEST_CASE("h is Eq. 1: stiffness times pose error plus damping times twist error
 TEST_CASE("the spring acts through the particle's own grasp") {
     const Impedance imp(ImpedanceParams{}, body);
     Particle p;
-    p.grasp_error = {Vector3(0.003, 0.0, 0.0), rotation_about_y(0.02)};
+    const Pose grasp_error{Vector3(0.003, 0.0, 0.0), rotation_about_y(0.02)};
     SetPoint sp;
     // The object at set point ∘ E: the controlled frame sits on the set point.
-    p.pose = compose(sp.pose, p.grasp_error);
-    CHECK(imp.evaluate(p, sp).sample.wrench.norm() < 1e-12);
+    p.pose = compose(sp.pose, grasp_error);
+    CHECK(imp.evaluate(p, grasp_error, sp).sample.wrench.norm() < 1e-12);
     // The object on the set point itself is displaced by E⁻¹ and gets pulled.
     p.pose = sp.pose;
-    const ImpedanceEvaluation e = imp.evaluate(p, sp);
+    const ImpedanceEvaluation e = imp.evaluate(p, grasp_error, sp);
     CHECK(e.sample.wrench.head<3>().norm() > 1.0);
     CHECK(e.lever.norm() == doctest::Approx(0.003));
     // Torque about the body origin includes the lever of the force at F.
@@ -56,7 +56,7 @@ TEST_CASE("the rotational spring is linear in the angle about one axis") {
     SetPoint sp;
     for (const double angle : {0.01, 0.5, 1.5}) {
         p.pose.orientation = rotation_about_y(angle);
-        CHECK(imp.evaluate(p, sp).sample.wrench[4] == doctest::Approx(60.0 * angle));
+        CHECK(imp.evaluate(p, Pose{}, sp).sample.wrench[4] == doctest::Approx(60.0 * angle));
     }
 }
 

@@ -80,3 +80,31 @@ TEST_CASE("Held-out check refuses a bad threshold and a success outside [0, 1]")
     CHECK_THROWS_WITH_AS(plan_until_held_out_success(planner, stop, [](const auto&) { return std::nan(""); }, 0.9),
                          doctest::Contains("held-out success"), InvalidInput);
 }
+
+TEST_CASE("Held-out check with a confidence: a candidate passes on the Wilson lower bound, not the raw rate") {
+    // 48 of 50: raw rate 0.96, one-sided 95 % Wilson lower bound 0.886.
+    CHECK(wilson_lower_bound(0.96, 50, 1.645) == doctest::Approx(0.886).epsilon(0.002));
+    CHECK(wilson_lower_bound(1.0, 50, 1.645) == doctest::Approx(0.9487).epsilon(0.002));
+    CHECK(wilson_lower_bound(0.7, 10, 0.0) == 0.7);
+    CHECK(wilson_lower_bound(0.0, 10, 1.645) == 0.0);
+    const FreeSpaceTask fs;
+    const std::vector<double> scores{0.96, 1.0};
+    for (const double z : {0.0, 1.645}) {
+        CAPTURE(z);
+        auto planner = fs.planner(7);
+        Termination stop = Termination::after_iterations(40000);
+        std::size_t k = 0;
+        const auto result = plan_until_held_out_success(
+            planner, stop, [&](const auto&) { return scores.at(k++); },
+            HeldOutRule{.min_success = 0.9, .z = z, .trials = 50});
+        REQUIRE(result.passed);
+        // The raw rate passes 48 of 50 at once; the bound asks for the second.
+        CHECK(result.candidates == (z == 0.0 ? 1U : 2U));
+        CHECK(result.best_success == scores.at(result.candidates - 1));
+    }
+    auto planner = fs.planner(3);
+    Termination stop = Termination::after_iterations(100);
+    CHECK_THROWS_WITH_AS(plan_until_held_out_success(planner, stop, [](const auto&) { return 1.0; },
+                                                     HeldOutRule{.min_success = 0.9, .z = 1.645, .trials = 0}),
+                         doctest::Contains("held_out.trials"), InvalidInput);
+}

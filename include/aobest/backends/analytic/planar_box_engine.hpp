@@ -16,6 +16,8 @@
 // The impedance wrench is held over the sub-steps of a step (it is soft on
 // the time scale of a step; the contact is what needs the sub-steps).
 // Everything is fixed-step and branch-deterministic: same inputs, same bits.
+// Each body may take contact parameters of its own (`set_material`; models
+// `MaterialEngine`): μ, and a penalty stiffness with a damping in N s/m.
 
 #include "aobest/concepts/contact_engine.hpp"
 #include "aobest/errors.hpp"
@@ -27,6 +29,7 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,7 +82,19 @@ struct PlanarBoxScene {
 class PlanarBoxWorld {
 public:
     PlanarBoxWorld(std::shared_ptr<const PlanarBoxScene> scene, std::size_t bodies)
-        : scene_(std::move(scene)), bodies_(bodies) {}
+        : scene_(std::move(scene)), bodies_(bodies) {
+        for (Body& b : bodies_) set_scene_material(b);
+    }
+
+    /// Body k's own contact parameters; unset ones are the scene's (the
+    /// scene's damping is its damping ratio at each contact's effective mass).
+    void set_material(std::size_t k, const ContactMaterial& m) {
+        Body& b = bodies_[k];
+        set_scene_material(b);
+        if (m.friction) b.friction = *m.friction;
+        if (m.stiffness_N_per_m) b.stiffness = *m.stiffness_N_per_m;
+        b.damping_Ns_per_m = m.damping_Ns_per_m;
+    }
 
     void reset_body(std::size_t k, const Pose& pose, const Twist& twist) {
         Body& b = bodies_[k];
@@ -138,7 +153,15 @@ private:
         double vx = 0, vz = 0, omega = 0;
         double fx = 0, fz = 0, torque = 0;
         bool enabled = false;
+        double friction = 0, stiffness = 0;       // this body's contact parameters
+        std::optional<double> damping_Ns_per_m;  // unset: the scene's damping ratio
     };
+
+    void set_scene_material(Body& b) const {
+        b.friction = scene_->contact.friction;
+        b.stiffness = scene_->contact.stiffness_N_per_m;
+        b.damping_Ns_per_m.reset();
+    }
 
     struct Contact {
         Vector2 point;   // world (x, z)
@@ -217,14 +240,15 @@ private:
                 return 1.0 / (1.0 / m + arm * arm / inertia);
             };
             const double vn = v.dot(c.normal);
-            const double damping =
-                2.0 * s.contact.damping_ratio * std::sqrt(s.contact.stiffness_N_per_m * effective_mass(c.normal));
-            const double fn = std::max(0.0, s.contact.stiffness_N_per_m * c.depth - damping * vn);
+            const double damping = b.damping_Ns_per_m
+                                       ? *b.damping_Ns_per_m
+                                       : 2.0 * s.contact.damping_ratio * std::sqrt(b.stiffness * effective_mass(c.normal));
+            const double fn = std::max(0.0, b.stiffness * c.depth - damping * vn);
             // Friction shares the stopping force among simultaneous contacts
             // so that together they do not reverse the sliding.
             const double vt = v.dot(t);
             const double stop_slip = effective_mass(t) * std::abs(vt) / (h * count);
-            const double ft = -std::copysign(std::min(s.contact.friction * fn, stop_slip), vt);
+            const double ft = -std::copysign(std::min(b.friction * fn, stop_slip), vt);
             const Vector2 f = fn * c.normal + ft * t;
             fx += f.x();
             fz += f.y();
@@ -257,6 +281,14 @@ public:
     [[nodiscard]] RigidInertia body_inertia() const noexcept { return scene_->inertia; }
     [[nodiscard]] static constexpr DofProjection dof() noexcept { return DofProjection::planar3; }
     [[nodiscard]] const PlanarBoxScene& scene() const noexcept { return *scene_; }
+
+    /// Refuses, under `field`, contact parameters a body cannot take (models
+    /// `MaterialEngine`).
+    static void check_material(const ContactMaterial& m, const std::string& field) {
+        if (m.friction) require_non_negative(field + ".friction", *m.friction);
+        if (m.stiffness_N_per_m) require_positive(field + ".stiffness_N_per_m", *m.stiffness_N_per_m);
+        if (m.damping_Ns_per_m) require_non_negative(field + ".damping_Ns_per_m", *m.damping_Ns_per_m);
+    }
 
 private:
     std::shared_ptr<const PlanarBoxScene> scene_;

@@ -255,6 +255,23 @@ public:
     /// ~1e-11 rad/s into a locked spin.
     void apply_wrench(std::size_t k, const Wrench& w) { bodies_[k].wrench = w; }
 
+    /// Body k's own contact parameters (models `MaterialEngine`). Bullet
+    /// multiplies the two bodies' friction values, so the body takes the
+    /// particle's μ over the environment's. A stiffness and damping make the
+    /// body's contacts compliant: Bullet turns them into each contact's ERP
+    /// and CFM (the environment adds its default damping of 0.1 N s/m). Unset
+    /// values are the scene's: its friction, and rigid contact.
+    void set_material(std::size_t k, const ContactMaterial& m) {
+        btRigidBody& body = *bodies_[k].body;
+        const ContactParams& c = scene_->contact;
+        body.setFriction(m.friction ? *m.friction / c.environment_friction : c.object_friction);
+        if (m.stiffness_N_per_m) {
+            body.setContactStiffnessAndDamping(*m.stiffness_N_per_m, m.damping_Ns_per_m.value_or(0.0));
+        } else {
+            body.setCollisionFlags(body.getCollisionFlags() & ~btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING);
+        }
+    }
+
     void set_enabled(std::size_t k, bool enabled) {
         Body& b = bodies_[k];
         if (b.in_world == enabled) return;
@@ -327,6 +344,24 @@ public:
     [[nodiscard]] RigidInertia body_inertia() const noexcept { return scene_->inertia; }
     [[nodiscard]] DofProjection dof() const noexcept { return scene_->dof; }
     [[nodiscard]] const BulletScene& scene() const noexcept { return *scene_; }
+
+    /// Refuses, under `field`, contact parameters a body cannot take (models
+    /// `MaterialEngine`).
+    void check_material(const ContactMaterial& m, const std::string& field) const {
+        if (m.friction) {
+            require_non_negative(field + ".friction", *m.friction);
+            if (!(scene_->contact.environment_friction > 0.0))
+                detail::refuse(field + ".friction", detail::describe(*m.friction),
+                               "needs scene.contact.environment_friction > 0: Bullet multiplies the two");
+        }
+        if (m.stiffness_N_per_m.has_value() != m.damping_Ns_per_m.has_value())
+            detail::refuse(field + (m.stiffness_N_per_m ? ".damping_Ns_per_m" : ".stiffness_N_per_m"), "missing",
+                           "Bullet's compliant contact takes a stiffness and a damping together");
+        if (m.stiffness_N_per_m) {
+            require_positive(field + ".stiffness_N_per_m", *m.stiffness_N_per_m);
+            require_non_negative(field + ".damping_Ns_per_m", *m.damping_Ns_per_m);
+        }
+    }
 
 private:
     std::shared_ptr<const BulletScene> scene_;

@@ -9,6 +9,10 @@ namespace aobest::simbody {
 
 [[nodiscard]] inline SimbodyScene scene_from(const SceneFile& file) {
     file.require_no_meshes("Simbody");
+    if (!file.task.contact_spread.empty())
+        detail::refuse("contact_spread", "given",
+                       "cannot be used: the Simbody backend gives every body the scene's contact (plan with "
+                       "contact spread on the bullet or analytic backend)");
     SimbodyScene scene;
     scene.object = file.part;
     scene.inertia = file.driven_inertia();

@@ -1,0 +1,15 @@
+# aobest-bench's JSON gives both readings of its rollouts, consistent with
+# each other and with the per-rollout columns (eval_json_consistent.py).
+execute_process(COMMAND "${BENCH}" --scene toy-peg --planner best --queries 2 --time 30 --max-expansions 20000
+                        --rollouts 30 --json "${WORK_DIR}/eval.json"
+                RESULT_VARIABLE planned OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT planned EQUAL 0)
+    message(FATAL_ERROR "aobest-bench failed (${planned}): ${out}${err}")
+endif()
+if(NOT out MATCHES "mean Monte-Carlo success [0-9.]+ strict" OR NOT out MATCHES "[0-9.]+ as executed")
+    message(FATAL_ERROR "aobest-bench printed no strict and as-executed success: ${out}")
+endif()
+execute_process(COMMAND "${PYTHON}" "${CHECK}" "${WORK_DIR}/eval.json" 30 RESULT_VARIABLE checked)
+if(NOT checked EQUAL 0)
+    message(FATAL_ERROR "the JSON's readings disagree")
+endif()
