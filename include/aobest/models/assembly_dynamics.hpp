@@ -112,6 +112,8 @@ public:
         std::vector<std::size_t> removed_at_;  // step of removal, `steps + 1` if never
         bool as_executed_ = false;
         std::vector<WrenchPeak> peaks_;        // per particle, while as executed
+        // The last traits table checked: a tree shares one, so it is checked once.
+        std::shared_ptr<const std::vector<ParticleTraits>> checked_traits_;
     };
     using workspace_type = Workspace;
 
@@ -163,7 +165,13 @@ public:
         if (ws.as_executed_ && ws.peaks_.size() != n)
             detail::refuse("workspace.peaks", std::to_string(ws.peaks_.size()) + " particles",
                            "run_as_executed was given another count than the belief's " + std::to_string(n));
-        check_traits(from);
+        if (from.traits && from.traits->size() != n)
+            detail::refuse("belief.traits", std::to_string(from.traits->size()) + " entries",
+                           "must hold one per particle, " + std::to_string(n));
+        if (from.traits && from.traits != ws.checked_traits_) {
+            check_materials(*from.traits);
+            ws.checked_traits_ = from.traits;
+        }
         to = from;
         ramp_set_points(from.set_point, control, steps, engine_.time_step(), ws.set_points_);
         SegmentOutcome outcome;
@@ -235,16 +243,10 @@ private:
         ws.bodies_per_world_ = bodies;
     }
 
-    // One trait per particle, and contact parameters only where the engine
-    // can give them.
-    void check_traits(const ParticleBelief& belief) const {
-        if (!belief.traits) return;
-        const std::size_t n = belief.particle_count();
-        if (belief.traits->size() != n)
-            detail::refuse("belief.traits", std::to_string(belief.traits->size()) + " entries",
-                           "must hold one per particle, " + std::to_string(n));
-        for (std::size_t i = 0; i < n; ++i) {
-            const ContactMaterial& m = (*belief.traits)[i].material;
+    // Contact parameters only where the engine can give them.
+    void check_materials(const std::vector<ParticleTraits>& traits) const {
+        for (std::size_t i = 0; i < traits.size(); ++i) {
+            const ContactMaterial& m = traits[i].material;
             if (m.nominal()) continue;
             const std::string field = "belief.traits[" + std::to_string(i) + "].material";
             if constexpr (MaterialEngine<Engine>)
