@@ -78,6 +78,10 @@ if(TARGET aobest-bench)
         COMMAND aobest-bench --scene toy-peg --planner ao-best --held-out 10 --queries 1 --time 1)
     set_tests_properties(harness.refuses_held_out_with_ao_best PROPERTIES
         PASS_REGULAR_EXPRESSION "--held-out: checks est and best plans")
+    add_test(NAME harness.refuses_shortcut_without_ao_best
+        COMMAND aobest-bench --scene toy-peg --planner best --shortcut 10 --queries 1 --time 1)
+    set_tests_properties(harness.refuses_shortcut_without_ao_best PROPERTIES
+        PASS_REGULAR_EXPRESSION "--shortcut: shortcuts AO-B-EST's solutions between rounds")
     add_test(NAME harness.refuses_unknown_eval_backend
         COMMAND aobest-bench --scene toy-peg --eval-backend warp --queries 1 --time 1)
     set_tests_properties(harness.refuses_unknown_eval_backend PROPERTIES

@@ -10,6 +10,7 @@
 // from that, so a query can be rerun alone; `--threads` only changes speed.
 
 #include "cli.hpp"
+#include "lever_flags.hpp"
 #include "record_json.hpp"
 #include "scenes.hpp"
 #include "terminal_progress.hpp"
@@ -28,8 +29,6 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
   --eval-backend NAME   evaluate the plans' rollouts on this backend instead (same scene):
                         a plan made in one engine, run in another
   --scene-file PATH     plan the scene in a scene file (docs/scene-files.md) instead
-  --set MEMBER=JSON     replace a member of the scene file before it is read, e.g.
-                        --set planner.goal_bias=0.3 --set cells.spread_m=0.001 (repeatable)
   --planner KIND        est | best | ao-best (default best); est = one nominal particle
   --config NAME         default | paper (default: default): paper plans with the paper's
                         Algorithm 1 as written (parents through the cells only, random
@@ -53,20 +52,13 @@ constexpr const char* usage = R"(usage: aobest-bench [options]
                         expansion's particles; and the rollouts' particles (default 1)
   --batch B             expansions drawn together and integrated on the threads (default 1:
                         Algorithm 1 as written; the tree depends on B, not on T)
-  --held-out M          est and best: check each solution on M held-out grasps and restart
-                        the tree until one reaches --held-out-min; when time runs out, return
-                        the best checked (a departure from the paper; default 0 = off)
-  --held-out-min S      held-out success to accept, in (0, 1] (default 0.96)
-  --held-out-confidence C
-                        accept when the one-sided Wilson lower bound at confidence C, in
-                        (0, 1), of the held-out rate reaches --held-out-min, instead of the
-                        rate itself (default: the rate)
   --tree MODE           AO-B-EST between rounds: reuse | restart (default reuse)
   --cost-at LIST        also report, at these times (e.g. 1,10), the share of queries
                         solved and their median best cost
   --json FILE           write every query and the summary to FILE
   --list                list scenes and backends
   --help                this text
+scene changes and departures from the paper, each off by default:
 )";
 
 aobest::EvaluationSemantics parse_eval_mode(const std::string& s) {
@@ -102,6 +94,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
     for (const auto& [member, text] : settings.overrides) json.value(member + "=" + text);
     json.end_array();
     json.field("tree", options.reuse_tree ? "reuse" : "restart").field("batch", options.batch_size);
+    json.field("shortcut_trials", options.shortcut_trials);
     json.field("held_out", options.held_out).field("held_out_min_success", options.held_out_min_success);
     json.field("held_out_z", options.held_out_z);
     json.key("queries").begin_array();
@@ -137,14 +130,14 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
 }
 
 int run(int argc, char** argv) {
-    const Arguments args(argc, argv,
-                         {"--scene", "--scene-file", "--backend", "--eval-backend", "--planner", "--config", "--particles",
-                          "--plan-time-step",
-                          "--set", "--time", "--max-expansions", "--queries", "--rollouts", "--eval-mode",
-                          "--seed", "--threads", "--batch", "--held-out", "--held-out-min", "--held-out-confidence", "--tree", "--cost-at", "--json"},
-                         {"--list", "--help"});
+    std::vector<std::string> flags{"--scene",   "--scene-file", "--backend",  "--eval-backend", "--planner",
+                                   "--config",  "--particles",  "--plan-time-step", "--time", "--max-expansions",
+                                   "--queries", "--rollouts",   "--eval-mode", "--seed",  "--threads",
+                                   "--batch",   "--tree",       "--cost-at",  "--json"};
+    flags.insert(flags.end(), lever_flag_names.begin(), lever_flag_names.end());
+    const Arguments args(argc, argv, flags, {"--list", "--help"});
     if (args.has("--help")) {
-        std::cout << usage;
+        std::cout << usage << lever_flags_usage;
         return 0;
     }
     if (args.has("--list")) {
@@ -158,24 +151,16 @@ int run(int argc, char** argv) {
     options.iterations = args.count("--max-expansions", 0);
     options.rollouts = args.count("--rollouts", 200);
     options.semantics = parse_eval_mode(args.text("--eval-mode", "both"));
-    options.held_out = args.count("--held-out", 0);
-    options.held_out_min_success = args.positive("--held-out-min", 0.96);
-    if (!(options.held_out_min_success <= 1.0))
-        throw UsageError("--held-out-min: value " + args.text("--held-out-min", "") + " must lie in (0, 1]");
-    if (args.has("--held-out-confidence")) {
-        const double confidence = args.positive("--held-out-confidence", 0.95);
-        if (!(confidence < 1.0))
-            throw UsageError("--held-out-confidence: value " + args.text("--held-out-confidence", "") +
-                             " must lie in (0, 1)");
-        if (options.held_out == 0) throw UsageError("--held-out-confidence: needs --held-out M");
-        options.held_out_z = aobest::normal_quantile(confidence);
-    }
+    const LeverFlags levers = parse_lever_flags(args);
+    levers.apply_to(options);
     if (options.held_out > 0 && options.planner == PlannerKind::ao_best)
         throw UsageError("--held-out: checks est and best plans; ao-best keeps improving its plan instead");
     const std::string tree = args.text("--tree", "reuse");
     if (tree != "reuse" && tree != "restart")
         throw UsageError("--tree: value '" + tree + "' is not one of reuse, restart");
     options.reuse_tree = tree == "reuse";
+    if (options.shortcut_trials > 0 && options.planner != PlannerKind::ao_best)
+        throw UsageError("--shortcut: shortcuts AO-B-EST's solutions between rounds; needs --planner ao-best");
     const std::size_t queries = args.count("--queries", 10, 1);
     const std::uint64_t seed = args.count("--seed", 1);
     const std::size_t threads = args.count("--threads", 1, 1);
@@ -193,12 +178,7 @@ int run(int argc, char** argv) {
 
     RunnerSettings settings = on_threads(threads);
     settings.plan_time_step_s = args.positive("--plan-time-step", 0.0);
-    for (const std::string& assignment : args.all("--set")) {
-        const auto equals = assignment.find('=');
-        if (equals == std::string::npos || equals == 0)
-            throw UsageError("--set: value '" + assignment + "' is not MEMBER=JSON (e.g. planner.goal_bias=0.3)");
-        settings.overrides.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
-    }
+    settings.overrides = levers.overrides;
     const auto runner = args.has("--scene-file") ? scene_file_runner(args.text("--scene-file", ""), backend, settings)
                                                  : find_scene(scene, backend, settings);
     if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");

@@ -16,6 +16,7 @@
 #include "cli.hpp"
 #include "record_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -56,6 +57,7 @@ constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
                         --max-queries may grow): a stopped run carries on, a finished
                         one is extended
   --help                this text
+ departures from the paper on every line but EST's (the baseline), each off by default:
 )";
 
 /// A campaign's groups at full scale and at --quick scale.
@@ -216,6 +218,14 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
     json.field("seed", static_cast<std::size_t>(c.seed));
     json.field("ranks", cluster.size()).field("workers_per_rank", workers);
     json.field("hardware_threads", static_cast<std::size_t>(std::thread::hardware_concurrency()));
+    // The departures from the paper every line but EST's planned with.
+    json.key("levers").begin_object();
+    json.key("set").begin_array();
+    for (const auto& [member, text] : c.levers.overrides) json.value(member + "=" + text);
+    json.end_array();
+    json.field("held_out", c.levers.held_out).field("held_out_min_success", c.levers.held_out_min_success);
+    json.field("held_out_z", c.levers.held_out_z).field("shortcut_trials", c.levers.shortcut_trials);
+    json.end_object();
     json.key("groups").begin_array();
     for (std::size_t g = 0; g < c.groups.size(); ++g) {
         const GroupSpec& group = c.groups[g];
@@ -360,14 +370,18 @@ void write_trajectory(const std::string& path, double time_s, std::size_t iterat
 
 int run(int argc, char** argv, const Cluster& cluster) {
     if (argc < 2 || std::string(argv[1]) == "--help") {
-        if (cluster.root()) std::cout << usage;
+        if (cluster.root()) std::cout << usage << lever_flags_usage;
         return argc < 2 ? 2 : 0;
     }
     const std::string which = argv[1];
-    const Arguments args(argc - 1, argv + 1,
-                         {"--queries", "--max-queries", "--time", "--iterations", "--seed", "--workers",
-                          "--eval-backend", "--eval-rollouts", "--out"},
-                         {"--quick", "--resume"});
+    std::vector<std::string> flags{"--queries", "--max-queries",   "--time",          "--iterations", "--seed",
+                                   "--workers", "--eval-backend", "--eval-rollouts", "--out"};
+    flags.insert(flags.end(), lever_flag_names.begin(), lever_flag_names.end());
+    const Arguments args(argc - 1, argv + 1, flags, {"--quick", "--resume", "--help"});
+    if (args.has("--help")) {
+        if (cluster.root()) std::cout << usage << lever_flags_usage;
+        return 0;
+    }
     Scale scale;
     scale.quick = args.has("--quick");
     scale.queries = args.count("--queries", 0);
@@ -399,6 +413,15 @@ int run(int argc, char** argv, const Cluster& cluster) {
     campaign.time_s = args.positive("--time", campaign.time_s);
     campaign.iterations = args.count("--iterations", 0);
     campaign.seed = args.count("--seed", 1);
+    campaign.levers = parse_lever_flags(args);
+    const auto has_lines_of = [&](PlannerKind kind) {
+        return std::any_of(campaign.groups.begin(), campaign.groups.end(),
+                           [&](const GroupSpec& g) { return g.planner == kind; });
+    };
+    if (campaign.levers.held_out > 0 && !has_lines_of(PlannerKind::best))
+        throw UsageError("--held-out: checks B-EST lines, and campaign " + which + " has none");
+    if (campaign.levers.shortcut_trials > 0 && !has_lines_of(PlannerKind::ao_best))
+        throw UsageError("--shortcut: shortcuts AO-B-EST lines, and campaign " + which + " has none");
     const std::size_t workers = args.count("--workers", cluster.local_workers(), 1);
     // Checked in the registry: no engine is built before the workers build theirs.
     for (const auto& group : campaign.groups) {

@@ -11,10 +11,15 @@
 // whichever rank or thread runs it (under an iteration budget, the same plan;
 // under a wall-clock budget, as much as the machine allows). Every finished
 // task goes to the journal at once (journal.hpp), and --resume reuses it.
+//
+// A campaign may plan with departures from the paper (`CampaignSpec::levers`:
+// scene-file members replaced, the held-out check on B-EST lines, shortcuts
+// on AO-B-EST lines). EST lines, the baseline, plan without any of them.
 
 #include "cli.hpp"
 #include "cluster.hpp"
 #include "journal.hpp"
+#include "lever_flags.hpp"
 #include "query.hpp"
 #include "scenes.hpp"
 #include "statistics.hpp"
@@ -29,6 +34,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -65,7 +71,11 @@ struct CampaignSpec {
     std::size_t iterations = 0;  ///< per query, 0 = time only
     std::uint64_t seed = 1;
     std::vector<GroupSpec> groups;
+    LeverFlags levers;  ///< departures from the paper; EST lines plan without them
 };
+
+/// Whether a group plans with the campaign's levers: all but EST, the baseline.
+[[nodiscard]] inline bool with_levers(const GroupSpec& g) { return g.planner != PlannerKind::est; }
 
 /// One line for the journal's header: everything a task's result depends on.
 /// A journal resumes only a campaign that agrees on it, on as many ranks; the
@@ -80,6 +90,12 @@ struct CampaignSpec {
         for (const auto& e : g.evaluations) s << " " << e.name();
         s << "]";
     }
+    // Only when present, so that a journal of the paper's settings keeps its header.
+    for (const auto& [member, text] : c.levers.overrides) s << " set " << member << "=" << text << ";";
+    if (c.levers.held_out > 0)
+        s << " held-out " << c.levers.held_out << " at " << c.levers.held_out_min_success << " z "
+          << c.levers.held_out_z << ";";
+    if (c.levers.shortcut_trials > 0) s << " shortcut " << c.levers.shortcut_trials << ";";
     return s.str();
 }
 
@@ -227,12 +243,17 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
 /// Each worker's runners, built on first use: no engine is shared between threads.
 class RunnerCache {
 public:
-    RunnerCache(std::string campaign, std::string planning_backend)
-        : campaign_(std::move(campaign)), planning_backend_(std::move(planning_backend)) {}
-    SceneRunner& operator()(const std::string& scene, const std::string& backend) {
-        const auto key = std::pair{scene, backend};
+    RunnerCache(std::string campaign, std::string planning_backend,
+                std::vector<std::pair<std::string, std::string>> overrides = {})
+        : campaign_(std::move(campaign)), planning_backend_(std::move(planning_backend)),
+          overrides_(std::move(overrides)) {}
+    /// The runner of `scene` on `backend`, with the campaign's scene-file
+    /// overrides when `with_overrides`.
+    SceneRunner& operator()(const std::string& scene, const std::string& backend, bool with_overrides) {
+        const auto key = std::tuple{scene, backend, with_overrides && !overrides_.empty()};
         if (auto it = runners_.find(key); it != runners_.end()) return it->second;
         RunnerSettings settings;
+        if (with_overrides) settings.overrides = overrides_;
         // Rollouts in another engine run its own contact (scenes.hpp).
         settings.without_contact_spread = backend != planning_backend_;
         auto made = find_scene(scene, backend, settings);
@@ -244,7 +265,8 @@ public:
 private:
     std::string campaign_;
     std::string planning_backend_;
-    std::map<std::pair<std::string, std::string>, SceneRunner> runners_;
+    std::vector<std::pair<std::string, std::string>> overrides_;
+    std::map<std::tuple<std::string, std::string, bool>, SceneRunner> runners_;
 };
 
 [[nodiscard]] inline std::vector<double> execute(const CampaignSpec& c, const Task& task, RunnerCache& runners,
@@ -257,11 +279,19 @@ private:
         options.particles = group.particles;
         options.time_s = c.time_s;
         options.iterations = c.iterations;
-        return pack(runners(group.scene, c.backend).run(options, seed, {}));
+        if (with_levers(group)) {
+            if (group.planner == PlannerKind::best) {
+                options.held_out = c.levers.held_out;
+                options.held_out_min_success = c.levers.held_out_min_success;
+                options.held_out_z = c.levers.held_out_z;
+            }
+            if (group.planner == PlannerKind::ao_best) options.shortcut_trials = c.levers.shortcut_trials;
+        }
+        return pack(runners(group.scene, c.backend, with_levers(group)).run(options, seed, {}));
     }
     const EvaluationSpec& spec = group.evaluations[task.evaluation];
     const EvaluationResult r =
-        runners(group.scene, spec.backend)
+        runners(group.scene, spec.backend, with_levers(group))
             .evaluate(results[task.group][task.query].record.controls, spec.rollouts,
                       Rng::derive_seed(seed, 0xE7A1 + task.evaluation), EvaluationSemantics::both);
     return pack(r);
@@ -380,7 +410,7 @@ template <class Report>
                                            Journal& journal, Report report) {
     // Engines are built once per worker and campaign, not per round.
     std::vector<RunnerCache> runners;
-    for (std::size_t w = 0; w < std::max<std::size_t>(workers, 1); ++w) runners.emplace_back(c.name, c.backend);
+    for (std::size_t w = 0; w < std::max<std::size_t>(workers, 1); ++w) runners.emplace_back(c.name, c.backend, c.levers.overrides);
     CampaignResults results(c.groups.size());
     for (auto tasks = planning_round(c, results); !tasks.empty(); tasks = planning_round(c, results)) {
         const auto outputs = run_round(c, tasks, results, cluster, runners, journal, report);

@@ -53,6 +53,7 @@ struct QueryOptions {
     /// which readings of a rollout's success the evaluation computes
     EvaluationSemantics semantics = EvaluationSemantics::both;
     bool reuse_tree = true;      ///< AO-x: prune and keep the tree, else restart
+    std::size_t shortcut_trials = 0;  ///< AO-x: AoxParams::shortcut_trials
     /// plan with the paper's Algorithm 1 as written (`algorithm1`)
     bool algorithm1 = false;
     std::size_t batch_size = 1;         ///< BestParams::batch_size
@@ -124,7 +125,8 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     record.seed = seed;
     typename decltype(planner)::plan_type plan;
     if (options.planner == PlannerKind::ao_best) {
-        auto result = ao_x(planner, stop, AoxParams{.reuse_tree = options.reuse_tree});
+        const AoxParams params{.reuse_tree = options.reuse_tree, .shortcut_trials = options.shortcut_trials};
+        auto result = ao_x(planner, stop, params);
         for (const auto& p : result.cost_history) record.cost_history.emplace_back(p.elapsed_s, p.best_cost);
         if (!result.cost_history.empty()) record.iterations_to_first = result.cost_history.front().iterations;
         plan = std::move(result.best);

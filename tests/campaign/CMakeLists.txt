@@ -33,6 +33,14 @@ add_test(NAME campaign.refuses_foreign_journal
     COMMAND "${CMAKE_COMMAND}" "-DCAMPAIGN=$<TARGET_FILE:aobest-campaign>"
         "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/foreign" -P "${CMAKE_CURRENT_SOURCE_DIR}/refuses_foreign_journal.cmake")
 
+add_test(NAME campaign.levers_in_json
+    COMMAND "${CMAKE_COMMAND}" "-DCAMPAIGN=$<TARGET_FILE:aobest-campaign>"
+        "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/levers" -P "${CMAKE_CURRENT_SOURCE_DIR}/levers_in_json.cmake")
+
+add_test(NAME campaign.refuses_levers_without_their_lines COMMAND aobest-campaign fig4 --quick --held-out 10)
+set_tests_properties(campaign.refuses_levers_without_their_lines PROPERTIES
+    PASS_REGULAR_EXPRESSION "--held-out: checks B-EST lines, and campaign fig4 has none")
+
 add_test(NAME campaign.refuses_unknown_campaign COMMAND aobest-campaign fig9 --quick)
 set_tests_properties(campaign.refuses_unknown_campaign PROPERTIES
     PASS_REGULAR_EXPRESSION "campaign 'fig9' is not one of fig4, fig5, fig6, table1, fig2")

@@ -30,11 +30,16 @@ static_assert(!ApproachableGoal<at::Goal, at::Belief>);
 static_assert(AbandoningDynamics<AnalyticDynamics>);
 static_assert(PoolDynamics<AnalyticDynamics>);
 static_assert(SteeringSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
+static_assert(ShortcutSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
+static_assert(RefiningPlanner<AssemblyBest<AnalyticDynamics>>);
 static_assert(SpreadBelief<ParticleBelief>);
 static_assert(SpreadCellMap<GridCellMap6, ParticleBelief::projection_type>);
 static_assert(!AbandoningDynamics<at::Dynamics>);
 static_assert(!PoolDynamics<at::Dynamics>);
 static_assert(!SteeringSampler<at::Sampler, at::Belief, at::Control>);
+static_assert(!ShortcutSampler<at::Sampler, at::Belief, at::Control>);
+// B-EST refines its solutions only when its sampler can shortcut.
+static_assert(!RefiningPlanner<Best<at::Dynamics, at::Goal, at::Sampler, at::Cells>>);
 static_assert(!SpreadBelief<at::Belief>);
 static_assert(!SpreadCellMap<at::Cells, at::Belief::projection_type>);
 static_assert(MaterialEngine<analytic::PlanarBoxEngine>);

@@ -10,6 +10,8 @@
 #include "aobest/sampling/random.hpp"
 
 #include <concepts>
+#include <optional>
+#include <span>
 #include <vector>
 
 namespace aobest {
@@ -40,6 +42,18 @@ concept SteeringSampler =
         { sampler.sample_target(rng) } -> std::same_as<typename B::projection_type>;
         { sampler.distance(point, point) } -> std::convertible_to<double>;
         { sampler.steer(belief, point, rng) } -> std::same_as<U>;
+    };
+
+/// Refinement `ShortcutSampler`: given the belief at a knot of a plan and the
+/// run of at least two segments that follows it, the sampler proposes a
+/// replacement run that leaves the commanded motion where the run left it
+/// (same end state of the set point, to first order) but straighter or
+/// shorter, within the sampler's bounds, or nothing when it has none. It draws
+/// no randomness. Best::refine tries such shortcuts on a solution.
+template <class S, class B, class U>
+concept ShortcutSampler =
+    ControlSampler<S, B, U> && requires(const S& sampler, const B& belief, std::span<const U> run) {
+        { sampler.shortcut(belief, run) } -> std::same_as<std::optional<std::vector<U>>>;
     };
 
 }  // namespace aobest

@@ -33,4 +33,13 @@ concept FeasiblePlanner = requires(P& planner, const P& const_planner, Terminati
     { plan.cost } -> std::convertible_to<double>;
 };
 
+/// Refinement `RefiningPlanner`: the planner can also improve the solution
+/// its last `plan` call returned, with at most `trials` attempts and within
+/// `stop`, before any prune or restart; it returns the cheapest solution it
+/// then knows (the same one when no attempt held).
+template <class P>
+concept RefiningPlanner = FeasiblePlanner<P> && requires(P& planner, Termination& stop, std::size_t trials) {
+    { planner.refine(stop, trials) } -> std::same_as<typename P::plan_type>;
+};
+
 }  // namespace aobest

@@ -11,24 +11,35 @@
 // really hurt performance"), or restarted from the root; in both cases the
 // cost becomes an axis of the cell map. Each round only accepts a trajectory
 // strictly cheaper than the last, so the best cost never rises.
+//
+// One departure, off by default (`shortcut_trials`): with a
+// `RefiningPlanner`, each solution is shortcut before the next round, so the
+// rounds start from a cheaper bound than the first goal node under the last
+// one (in 5 DoF those are near copies of the last solution, a fraction of a
+// per cent cheaper).
 
 #include "aobest/concepts/feasible_planner.hpp"
+#include "aobest/errors.hpp"
 #include "aobest/planners/termination.hpp"
 
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace aobest {
 
 struct AoxParams {
     bool reuse_tree = true;  ///< keep and prune the tree between rounds (else restart)
+    /// Shortcut attempts on each solution before the next round (needs a
+    /// `RefiningPlanner`); 0 = AO-x as Hauser & Zhou wrote it.
+    std::size_t shortcut_trials = 0;
 };
 
 template <class PlanT>
 struct AnytimeResult {
     PlanT best;                           ///< the cheapest plan found (unsolved if none)
     std::vector<Progress> cost_history;   ///< one entry per improvement, in time order
-    std::size_t rounds = 0;               ///< planner calls that returned a solution
+    std::size_t rounds = 0;               ///< planner calls that returned a solution (shortcuts not counted)
 
     [[nodiscard]] bool solved() const noexcept { return best.solved(); }
     [[nodiscard]] double time_to_first_s() const noexcept {
@@ -38,25 +49,38 @@ struct AnytimeResult {
 
 template <FeasiblePlanner Planner>
 AnytimeResult<typename Planner::plan_type> ao_x(Planner& planner, Termination& stop, const AoxParams& params = {}) {
+    if constexpr (!RefiningPlanner<Planner>) {
+        if (params.shortcut_trials > 0)
+            detail::refuse("aox.shortcut_trials", std::to_string(params.shortcut_trials),
+                           "needs a planner that can refine its solutions (RefiningPlanner)");
+    }
     AnytimeResult<typename Planner::plan_type> result;
     auto record = [&](typename Planner::plan_type&& plan) {
         result.cost_history.push_back(Progress{plan.elapsed_s, plan.iterations, plan.nodes, plan.cost});
         stop.set_best_cost(plan.cost, plan.iterations, plan.nodes);
         result.best = std::move(plan);
+    };
+    auto solution = [&](typename Planner::plan_type&& plan) {
         ++result.rounds;
+        record(std::move(plan));
+        if constexpr (RefiningPlanner<Planner>) {
+            if (params.shortcut_trials == 0) return;
+            auto shorter = planner.refine(stop, params.shortcut_trials);
+            if (shorter.solved() && shorter.cost < result.best.cost) record(std::move(shorter));
+        }
     };
     auto first = planner.plan(stop, std::numeric_limits<double>::infinity());
     if (!first.solved()) {
         result.best = std::move(first);
         return result;
     }
-    record(std::move(first));
+    solution(std::move(first));
     while (!stop.reached(planner.iterations())) {
         if (!params.reuse_tree) planner.restart();
         planner.prune_above(result.best.cost);
         auto next = planner.plan(stop, result.best.cost);
         if (!next.solved()) break;
-        record(std::move(next));
+        solution(std::move(next));
     }
     return result;
 }

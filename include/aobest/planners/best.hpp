@@ -34,6 +34,11 @@
 // spread as well, so that a belief localised by contact does not share its
 // cell with an unlocalised one of the same mean.
 //
+// A fifth, which AO-x asks for (AoxParams::shortcut_trials, off by
+// default): `refine` shortcuts a solution through the tree (a
+// `ShortcutSampler` straightens runs of its segments; what follows is
+// replayed under isValid), so a round can end cheaper than it found.
+//
 // `algorithm1(params)` switches them all off: the paper's Algorithm 1.
 //
 // Parallel expansions (`batch_size`, `threads`): the parents and controls of
@@ -64,6 +69,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -189,9 +195,7 @@ public:
     /// Grows the tree until a goal node of cost < `cost_bound` or `stop`.
     plan_type plan(Termination& stop, double cost_bound = std::numeric_limits<double>::infinity()) {
         if (std::isnan(cost_bound)) detail::refuse("cost_bound", "nan", "must be a number");
-        const std::size_t n = start_.particle_count();
-        const auto min_alive =
-            static_cast<std::size_t>(std::ceil(params_.min_surviving_fraction * static_cast<double>(n) - 1e-9));
+        const std::size_t min_alive = min_alive_count();
         if (tree_.size() == 1 && cost_bound > 0.0 && goal_.contains(tree_[0].belief)) return extract(0, stop);
         while (!stop.reached(iterations_)) {
             stop.report(iterations_ + 1, tree_.size());
@@ -218,10 +222,41 @@ public:
         return failure(stop);
     }
 
+    /// Shortcuts the solution the last `plan` call returned, before the tree
+    /// is pruned or restarted (AoxParams::shortcut_trials). `trials` times, a
+    /// random run of the solution's segments is replaced by the sampler's
+    /// shortcut and the segments after the run are replayed behind it, each
+    /// an expansion under isValid with the solution's cost as the bound; the
+    /// first node of the replay in the goal is the new solution. The nodes
+    /// join the tree like any others. Returns the cheapest solution (the same
+    /// one when no shortcut held), unsolved when there is none to refine.
+    plan_type refine(Termination& stop, std::size_t trials)
+        requires ShortcutSampler<Sampler, belief_type, control_type>
+    {
+        if (solution_path_.empty()) return failure(stop);
+        const std::size_t min_alive = min_alive_count();
+        std::vector<std::size_t> path = solution_path_;
+        std::vector<control_type> run;
+        for (std::size_t t = 0; t < trials && path.size() >= 3 && !stop.reached(iterations_); ++t) {
+            const std::size_t segments = path.size() - 1;
+            const auto first = static_cast<std::size_t>(rng_.below(segments - 1));
+            const auto last = first + 1 + static_cast<std::size_t>(rng_.below(segments - 1 - first));
+            run.clear();
+            for (std::size_t m = first; m <= last; ++m) run.push_back(tree_[path[m + 1]].control);
+            auto replacement = sampler_.shortcut(tree_[path[first]].belief, std::span<const control_type>(run));
+            if (!replacement) continue;
+            for (std::size_t m = last + 1; m < segments; ++m) replacement->push_back(tree_[path[m + 1]].control);
+            if (const auto leaf = replay_from(path[first], *replacement, tree_[path.back()].cost, min_alive, stop))
+                path = tree_.path_to(*leaf);
+        }
+        return extract(path.back(), stop);
+    }
+
     /// Tree reuse between AO-x rounds (Hauser's AO-EST): drop nodes of cost
     /// >= bound and file the rest under the cost axis too.
     void prune_above(double bound) {
         require_positive("cost_bound", bound);
+        solution_path_.clear();
         tree_.prune_above(bound);
         cells_.set_cost_cell_size(bound / params_.cost_cells);
         refile();
@@ -229,6 +264,7 @@ public:
 
     /// The restart variant: back to the root alone, without the cost axis.
     void restart() {
+        solution_path_.clear();
         tree_.reset(start_);
         cells_.set_cost_cell_size(0.0);
         refile();
@@ -243,6 +279,12 @@ public:
     [[nodiscard]] const belief_type& start() const noexcept { return start_; }
 
 private:
+    // isValid's survivor rule as a count: ceil(fraction N).
+    [[nodiscard]] std::size_t min_alive_count() const {
+        const auto n = static_cast<double>(start_.particle_count());
+        return static_cast<std::size_t>(std::ceil(params_.min_surviving_fraction * n - 1e-9));
+    }
+
     // sampleWeighted of Algorithm 1, with the goal bias when the goal guides.
     std::size_t sample_parent() {
         if constexpr (GuidedGoal<Goal, belief_type>) {
@@ -356,6 +398,20 @@ private:
         return node;
     }
 
+    // `controls` in order from `node`, each expanded under isValid; the first
+    // new node in the goal, or nothing when one is rejected or none arrives.
+    std::optional<std::size_t> replay_from(std::size_t node, const std::vector<control_type>& controls,
+                                           double cost_bound, std::size_t min_alive, const Termination& stop) {
+        for (const control_type& u : controls) {
+            if (stop.reached(iterations_)) return std::nullopt;
+            const auto next = expand(node, u, cost_bound, min_alive);
+            if (!next) return std::nullopt;
+            node = *next;
+            if (goal_.contains(tree_[node].belief)) return node;
+        }
+        return std::nullopt;
+    }
+
     static std::optional<std::size_t> reject(std::size_t& counter) {
         ++counter;
         return std::nullopt;
@@ -376,10 +432,11 @@ private:
         for (std::size_t i = 0; i < tree_.size(); ++i) file(i);
     }
 
-    plan_type extract(std::size_t leaf, const Termination& stop) const {
+    plan_type extract(std::size_t leaf, const Termination& stop) {
         plan_type plan;
         plan.status = PlanStatus::solved;
-        for (const std::size_t i : tree_.path_to(leaf)) {
+        solution_path_ = tree_.path_to(leaf);
+        for (const std::size_t i : solution_path_) {
             const auto& node = tree_[i];
             if (i != 0) {
                 plan.controls.push_back(node.control);
@@ -416,6 +473,7 @@ private:
     std::vector<typename belief_type::projection_type> projections_;  // per node, for `nearest`
     std::size_t iterations_ = 0;
     ExpansionStats stats_;
+    std::vector<std::size_t> solution_path_;  // root to leaf of the last solution, until a prune or restart
 };
 
 }  // namespace aobest

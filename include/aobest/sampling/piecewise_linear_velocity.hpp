@@ -17,6 +17,10 @@
 // that the set point moves by the belief's offset from the target over a
 // randomly drawn duration (the trapezoid of the ramp), within the speed
 // limits. Distances weigh rotation by `steer_rotation_length_m`.
+//
+// Shortcuts (models `ShortcutSampler`, used by Best::refine): a run of
+// segments loses its holds and has its zig-zag straightened, with the same
+// displacement, durations and end twist.
 
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/errors.hpp"
@@ -28,6 +32,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <vector>
 
 namespace aobest {
@@ -135,6 +141,42 @@ public:
         cap_norm(u.end_twist, 0, params_.max_linear_speed_mps);
         cap_norm(u.end_twist, 3, params_.max_angular_speed_radps);
         return u;
+    }
+
+    /// A shortcut of `run`, the segments after the knot `belief`. First the
+    /// holds go (a segment that starts and ends at rest moves the set point
+    /// nowhere; it only waits). Then, when two or more segments remain, every
+    /// end twist but the last becomes one twist w, so that the set point
+    /// travels the same displacement over the same durations d_1 … d_k and
+    /// ends with the same twist v_k. A linear ramp's trapezoid is exact, so the
+    /// displacement is Σ d_m (v_{m-1} + v_m) / 2 and w is the average of the
+    /// inner end twists v_1 … v_{k-1}, each weighted by (d_m + d_{m+1}) / 2;
+    /// an average of twists within the speed limits stays within them.
+    /// Rotation is straightened the same way: exact about one axis, to first
+    /// order about two. Nothing when nothing would change.
+    [[nodiscard]] std::optional<std::vector<SetPointRamp>> shortcut(const ParticleBelief& belief,
+                                                                    std::span<const SetPointRamp> run) const {
+        std::vector<SetPointRamp> moving;
+        Twist previous = belief.set_point.twist;
+        for (const SetPointRamp& u : run) {
+            if (!(previous.isZero(0.0) && u.end_twist.isZero(0.0))) moving.push_back(u);
+            previous = u.end_twist;
+        }
+        bool changed = moving.size() < run.size();
+        if (moving.size() < 2) return changed ? std::optional{moving} : std::nullopt;
+        Twist weighted = Twist::Zero();
+        double weight = 0.0;
+        for (std::size_t m = 0; m + 1 < moving.size(); ++m) {
+            const double held = 0.5 * (moving[m].duration_s + moving[m + 1].duration_s);
+            weighted += held * moving[m].end_twist;
+            weight += held;
+        }
+        const Twist straight = weighted / weight;
+        for (std::size_t m = 0; m + 1 < moving.size(); ++m) {
+            changed = changed || moving[m].end_twist != straight;
+            moving[m].end_twist = straight;
+        }
+        return changed ? std::optional{moving} : std::nullopt;
     }
 
     [[nodiscard]] const PiecewiseLinearVelocityParams& params() const noexcept { return params_; }

@@ -89,3 +89,75 @@ TEST_CASE("steering draws targets inside the bounds and ramps the set point towa
     CHECK_THROWS_WITH_AS((void)unbounded.sample_target(rng), doctest::Contains("bounds.min_position_m"),
                          InvalidInput);
 }
+
+namespace {
+
+// The set point after `run` from `start`, integrated as the dynamics does.
+SetPoint after(const SetPoint& start, const std::vector<SetPointRamp>& run, double dt) {
+    SetPoint sp = start;
+    std::vector<SetPoint> steps;
+    for (const SetPointRamp& u : run) {
+        ramp_set_points(sp, u, static_cast<std::size_t>(std::lround(u.duration_s / dt)), dt, steps);
+        sp = steps.back();
+    }
+    return sp;
+}
+
+}  // namespace
+
+TEST_CASE("a shortcut drops the holds and straightens the run: same end pose and twist, same speed limits") {
+    PiecewiseLinearVelocityParams params;
+    params.dof = DofProjection::planar3;
+    params.max_linear_speed_mps = 0.05;
+    params.max_angular_speed_radps = 0.5;
+    const double dt = 0.001;
+    const PiecewiseLinearVelocity sampler(params, dt);
+    ParticleBelief belief;
+    belief.set_point.twist << 0.01, 0.0, -0.02, 0.0, 0.1, 0.0;
+    auto twist = [](double x, double z, double pitch) { return (Twist() << x, 0.0, z, 0.0, pitch, 0.0).finished(); };
+    const std::vector<SetPointRamp> run{{twist(0.04, 0.01, 0.3), 0.2},
+                                        {twist(-0.03, -0.02, -0.2), 0.3},
+                                        {Twist::Zero(), 0.1},
+                                        {Twist::Zero(), 0.25},  // a hold: starts and ends at rest
+                                        {twist(0.02, -0.01, 0.1), 0.15}};
+    const auto shortcut = sampler.shortcut(belief, run);
+    REQUIRE(shortcut);
+    REQUIRE(shortcut->size() == 4);  // the hold went
+    double before = 0.0, now = 0.0;
+    for (const auto& u : run) before += u.duration_s;
+    for (const auto& u : *shortcut) now += u.duration_s;
+    CHECK(now == doctest::Approx(before - 0.25));
+    for (std::size_t m = 0; m + 1 < shortcut->size(); ++m) {
+        CHECK((*shortcut)[m].end_twist.isApprox((*shortcut)[0].end_twist));
+        CHECK((*shortcut)[m].end_twist.head<3>().norm() <= params.max_linear_speed_mps);
+    }
+    CHECK(shortcut->back().end_twist == run.back().end_twist);
+    const SetPoint a = after(belief.set_point, run, dt);
+    const SetPoint b = after(belief.set_point, *shortcut, dt);
+    // Rotation about one axis: the straightened run ends exactly where the run did.
+    CHECK((a.pose.position - b.pose.position).norm() < 1e-12);
+    CHECK(a.pose.orientation.angularDistance(b.pose.orientation) < 1e-12);
+    CHECK(a.twist == b.twist);
+}
+
+TEST_CASE("a shortcut is refused when nothing would change; a run of holds shortcuts to nothing") {
+    PiecewiseLinearVelocityParams params;
+    params.dof = DofProjection::planar3;
+    const PiecewiseLinearVelocity sampler(params, 0.001);
+    const ParticleBelief at_rest;
+    const Twist v = (Twist() << 0.03, 0.0, 0.0, 0.0, 0.0, 0.0).finished();
+    // Already straight: ramp up to v, keep v.
+    const std::vector<SetPointRamp> straight{{v, 0.2}, {v, 0.3}};
+    CHECK_FALSE(sampler.shortcut(at_rest, straight));
+    const std::vector<SetPointRamp> waiting{{Twist::Zero(), 0.2}, {Twist::Zero(), 0.3}};
+    const auto nothing = sampler.shortcut(at_rest, waiting);
+    REQUIRE(nothing);
+    CHECK(nothing->empty());
+    // Moving at the start, the first ramp to rest is no hold.
+    ParticleBelief moving = at_rest;
+    moving.set_point.twist = v;
+    const auto stop_only = sampler.shortcut(moving, waiting);
+    REQUIRE(stop_only);
+    REQUIRE(stop_only->size() == 1);
+    CHECK(stop_only->front().duration_s == 0.2);
+}
