@@ -130,10 +130,10 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
 }
 
 int run(int argc, char** argv) {
-    std::vector<std::string> flags{"--scene",   "--scene-file", "--backend",  "--eval-backend", "--planner",
-                                   "--config",  "--particles",  "--plan-time-step", "--time", "--max-expansions",
-                                   "--queries", "--rollouts",   "--eval-mode", "--seed",  "--threads",
-                                   "--batch",   "--tree",       "--cost-at",  "--json"};
+    std::vector<std::string> flags{"--scene", "--scene-file", "--backend", "--eval-backend", "--planner",
+                                   "--config", "--particles", "--plan-time-step", "--time", "--max-expansions",
+                                   "--queries", "--rollouts", "--eval-mode", "--seed", "--threads",
+                                   "--batch", "--tree", "--cost-at", "--json"};
     flags.insert(flags.end(), lever_flag_names.begin(), lever_flag_names.end());
     const Arguments args(argc, argv, flags, {"--list", "--help"});
     if (args.has("--help")) {

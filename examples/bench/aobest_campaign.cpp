@@ -374,7 +374,7 @@ int run(int argc, char** argv, const Cluster& cluster) {
         return argc < 2 ? 2 : 0;
     }
     const std::string which = argv[1];
-    std::vector<std::string> flags{"--queries", "--max-queries",   "--time",          "--iterations", "--seed",
+    std::vector<std::string> flags{"--queries", "--max-queries", "--time", "--iterations", "--seed",
                                    "--workers", "--eval-backend", "--eval-rollouts", "--out"};
     flags.insert(flags.end(), lever_flag_names.begin(), lever_flag_names.end());
     const Arguments args(argc - 1, argv + 1, flags, {"--quick", "--resume", "--help"});

@@ -279,14 +279,13 @@ private:
         options.particles = group.particles;
         options.time_s = c.time_s;
         options.iterations = c.iterations;
-        if (with_levers(group)) {
-            if (group.planner == PlannerKind::best) {
-                options.held_out = c.levers.held_out;
-                options.held_out_min_success = c.levers.held_out_min_success;
-                options.held_out_z = c.levers.held_out_z;
-            }
-            if (group.planner == PlannerKind::ao_best) options.shortcut_trials = c.levers.shortcut_trials;
+        // Each line takes the departures that apply to its planner; EST none.
+        if (group.planner == PlannerKind::best) {
+            options.held_out = c.levers.held_out;
+            options.held_out_min_success = c.levers.held_out_min_success;
+            options.held_out_z = c.levers.held_out_z;
         }
+        if (group.planner == PlannerKind::ao_best) options.shortcut_trials = c.levers.shortcut_trials;
         return pack(runners(group.scene, c.backend, with_levers(group)).run(options, seed, {}));
     }
     const EvaluationSpec& spec = group.evaluations[task.evaluation];
@@ -410,7 +409,8 @@ template <class Report>
                                            Journal& journal, Report report) {
     // Engines are built once per worker and campaign, not per round.
     std::vector<RunnerCache> runners;
-    for (std::size_t w = 0; w < std::max<std::size_t>(workers, 1); ++w) runners.emplace_back(c.name, c.backend, c.levers.overrides);
+    for (std::size_t w = 0; w < std::max<std::size_t>(workers, 1); ++w)
+        runners.emplace_back(c.name, c.backend, c.levers.overrides);
     CampaignResults results(c.groups.size());
     for (auto tasks = planning_round(c, results); !tasks.empty(); tasks = planning_round(c, results)) {
         const auto outputs = run_round(c, tasks, results, cluster, runners, journal, report);

@@ -19,17 +19,18 @@ namespace aobest::bench {
 constexpr const char* lever_flags_usage =
     R"(  --set MEMBER=JSON     replace a member of the scene file before it is read, e.g.
                         --set planner.goal_bias=0.3 --set cells.spread_m=0.001 (repeatable)
-  --held-out M          best: check each solution on M held-out grasps and restart the tree
-                        until one reaches --held-out-min; when time runs out, return the best
-                        checked (a departure from the paper; default 0 = off)
+  --held-out M          est and best (a campaign: its B-EST lines): check each solution on M
+                        held-out grasps and restart the tree until one reaches --held-out-min;
+                        when time runs out, return the best checked (a departure from the
+                        paper; default 0 = off)
   --held-out-min S      held-out success to accept, in (0, 1] (default 0.96)
   --held-out-confidence C
                         accept when the one-sided Wilson lower bound at confidence C, in
                         (0, 1), of the held-out rate reaches --held-out-min, instead of the
                         rate itself (default: the rate)
-  --shortcut K          ao-best: K shortcut attempts on each solution before the next round
-                        (straightened runs of segments, replayed under isValid; a departure
-                        from the paper; default 0 = off)
+  --shortcut K          ao-best (a campaign: its AO-B-EST lines): K shortcut attempts on each
+                        solution before the next round (straightened runs of segments, replayed
+                        under isValid; a departure from the paper; default 0 = off)
 )";
 
 /// The flags `parse_lever_flags` reads.
