@@ -4,12 +4,14 @@ the plans, the failure rate (mean over plans of the share of failed
 rollouts) under both readings with its standard error, the worst plan, and
 the median time to plan, as markdown rows.
 
-    examples/plots/particles_table.py docs/results/fig6.json
+    examples/plots/particles_table.py docs/results/fig6.json.gz
 """
 import json
 import math
 import statistics
 import sys
+
+from results_file import open_results
 
 
 def failures(plans, key):
@@ -19,7 +21,7 @@ def failures(plans, key):
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
-    with open(sys.argv[1]) as f:
+    with open_results(sys.argv[1]) as f:
         data = json.load(f)
     scenes = []
     for g in data["groups"]:

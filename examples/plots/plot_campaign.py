@@ -17,6 +17,8 @@ import math
 import os
 import sys
 
+from results_file import open_results
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -312,7 +314,7 @@ def main():
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     for path in args.results:
-        with open(path) as f:
+        with open_results(path) as f:
             data = json.load(f)
         kind = data.get("campaign")
         print("%s: campaign %s" % (path, kind))
