@@ -55,6 +55,18 @@ def setting(data):
                                             data["groups"][0]["particles"])
 
 
+def departures(data):
+    """A second title line naming the campaign's departures from the paper, or ""."""
+    levers = data.get("levers") or {}
+    parts = list(levers.get("set", []))
+    if levers.get("held_out"):
+        parts.append("held-out check on %d grasps at %g%s" % (levers["held_out"], levers["held_out_min_success"],
+                                                           " (Wilson bound)" if levers.get("held_out_z") else ""))
+    if levers.get("shortcut_trials"):
+        parts.append("%d shortcut attempts" % levers["shortcut_trials"])
+    return "\ndepartures from the paper, every line but EST's: " + ", ".join(parts) if parts else ""
+
+
 def draw_convergence(data, out):
     budget = data["time_budget_s"]
     grid = time_grid(budget)
@@ -68,7 +80,7 @@ def draw_convergence(data, out):
     ax.set_ylabel("success rate")
     ax.set_ylim(-0.02, 1.02)
     ax.set_xlim(0, budget)
-    ax.set_title("Fig. 4 analog: share of queries solved (%s)" % setting(data), fontsize=9)
+    ax.set_title("Fig. 4 analog: share of queries solved (%s)" % setting(data) + departures(data), fontsize=9)
     ax.legend(fontsize=8, loc="lower right")
     ax.grid(alpha=0.3)
     save(fig, out, "fig4")
@@ -91,7 +103,8 @@ def draw_convergence(data, out):
     ax.set_xlabel("planning time [s]")
     ax.set_ylabel("cost (spring work)")
     ax.set_xlim(0, budget)
-    ax.set_title("Fig. 5 analog: mean cost of the solved queries, AO-B-EST (%s)" % setting(data), fontsize=9)
+    ax.set_title("Fig. 5 analog: mean cost of the solved queries, AO-B-EST (%s)" % setting(data) + departures(data),
+                 fontsize=9)
     ax.legend(fontsize=8, loc="upper right")
     ax.grid(alpha=0.3)
     rel.set_xlabel("planning time [s]")
@@ -160,7 +173,7 @@ def draw_particles(data, out):
     ax.set_ylim(bottom=0)
     trials = data["groups"][0]["evaluations"][0]
     ax.set_title("Fig. 6 analog: Peg-3D, B-EST, %d plans per N, rollouts %s (mean ± standard error)"
-                 % (len(data["groups"][0]["queries"]), trials), fontsize=9)
+                 % (len(data["groups"][0]["queries"]), trials) + departures(data), fontsize=9)
     ax.grid(alpha=0.3)
     save(fig, out, "fig6")
 
@@ -194,8 +207,8 @@ def draw_table(data, out):
                          colWidths=[0.11, 0.13, 0.11, 0.08, 0.08, 0.19, 0.12, 0.09, 0.09])
         table.auto_set_font_size(False)
         table.set_fontsize(8)
-    ax.set_title("Table I analog: success rates of EST and AO-B-EST (N = 10), %g s per plan" % data["time_budget_s"],
-                 fontsize=9)
+    ax.set_title("Table I analog: success rates of EST and AO-B-EST (N = 10), %g s per plan" % data["time_budget_s"]
+                 + departures(data), fontsize=9)
     save(fig, out, "table1")
 
 
