@@ -3,6 +3,19 @@
 find_package(doctest 2.4 REQUIRED)
 include(doctest)
 
+# A test that runs a command and checks both its exit status (EXIT 0 or
+# nonzero) and its output (MATCH, MATCH_2: regular expressions), which
+# PASS_REGULAR_EXPRESSION alone would not: it ignores the exit status.
+function(aobest_add_expect_test name)
+    cmake_parse_arguments(arg "" "EXIT;MATCH;MATCH_2" "COMMAND" ${ARGN})
+    set(definitions "-DEXIT=${arg_EXIT}" "-DMATCH=${arg_MATCH}")
+    if(DEFINED arg_MATCH_2)
+        list(APPEND definitions "-DMATCH_2=${arg_MATCH_2}")
+    endif()
+    add_test(NAME ${name}
+        COMMAND "${CMAKE_COMMAND}" ${definitions} -P "${PROJECT_SOURCE_DIR}/tests/cmake/expect_output.cmake" -- ${arg_COMMAND})
+endfunction()
+
 add_library(aobest_test_main OBJECT doctest_main.cpp)
 target_link_libraries(aobest_test_main PUBLIC doctest::doctest)
 
@@ -43,7 +56,14 @@ aobest_add_test_executable(aobest-unit-tests
     unit/io/scene_file.cpp)
 target_compile_definitions(aobest-unit-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
-aobest_add_test_executable(aobest-static-tests static/concepts.cpp)
+# The concept checks are static_asserts: the test is building them, outside
+# the default build so that a failing check fails this test, not the build.
+add_library(aobest-static-checks OBJECT EXCLUDE_FROM_ALL static/concepts.cpp)
+target_link_libraries(aobest-static-checks PRIVATE aobest::core)
+target_include_directories(aobest-static-checks PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME static.concept_checks
+    COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target aobest-static-checks --config $<CONFIG>)
+set_tests_properties(static.concept_checks PROPERTIES RESOURCE_LOCK build_tree)
 
 aobest_add_test_executable(aobest-analytic-tests
     backends/analytic/conformance.cpp
@@ -62,46 +82,46 @@ if(TARGET aobest::simbody)
     target_link_libraries(aobest-simbody-tests PRIVATE aobest::simbody)
     target_compile_definitions(aobest-simbody-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
-add_test(NAME simbody.compat_header_refuses_unknown_simbody
+aobest_add_expect_test(simbody.compat_header_refuses_unknown_simbody EXIT nonzero
+    MATCH "does not hold Simbody 3.7's index-type macro"
     COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compat-refuses"
         -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/simbody_compat_refuses.cmake")
-set_tests_properties(simbody.compat_header_refuses_unknown_simbody PROPERTIES
-    PASS_REGULAR_EXPRESSION "does not hold Simbody 3.7's index-type macro")
 
 add_subdirectory(static/compile_fail)
 add_subdirectory(cmake)
 
+# Layers point down (docs/design.md): the headers as they are, and the check
+# itself failing on a core header that includes a backend.
+add_test(NAME layering.headers_point_down
+    COMMAND "${CMAKE_COMMAND}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
+add_test(NAME layering.refuses_a_core_header_including_a_backend
+    COMMAND "${CMAKE_COMMAND}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
+        "-DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake"
+        "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering-bad-include"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/refuses_bad_include.cmake")
+
 # The harness, end to end: a plan made in one engine is rolled out in the
 # other, and options that cannot go together are refused by name.
 if(TARGET aobest-bench)
-    add_test(NAME harness.refuses_held_out_with_ao_best
-        COMMAND aobest-bench --scene toy-peg --planner ao-best --held-out 10 --queries 1 --time 1)
-    set_tests_properties(harness.refuses_held_out_with_ao_best PROPERTIES
-        PASS_REGULAR_EXPRESSION "--held-out: checks est and best plans")
-    add_test(NAME harness.refuses_shortcut_without_ao_best
-        COMMAND aobest-bench --scene toy-peg --planner best --shortcut 10 --queries 1 --time 1)
-    set_tests_properties(harness.refuses_shortcut_without_ao_best PROPERTIES
-        PASS_REGULAR_EXPRESSION "--shortcut: shortcuts AO-B-EST's solutions between rounds")
-    add_test(NAME harness.refuses_unknown_eval_backend
-        COMMAND aobest-bench --scene toy-peg --eval-backend warp --queries 1 --time 1)
-    set_tests_properties(harness.refuses_unknown_eval_backend PROPERTIES
-        PASS_REGULAR_EXPRESSION "--eval-backend: no scene 'toy-peg' on backend 'warp'")
-    add_test(NAME harness.held_out_check
-        COMMAND aobest-bench --scene toy-peg --planner best --held-out 20 --queries 2 --time 5 --rollouts 20)
-    set_tests_properties(harness.held_out_check PROPERTIES
-        PASS_REGULAR_EXPRESSION "held-out check passed +[0-2] of 2 queries")
+    aobest_add_expect_test(harness.refuses_held_out_with_ao_best EXIT nonzero MATCH "--held-out: checks est and best plans"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner ao-best --held-out 10 --queries 1 --time 1)
+    aobest_add_expect_test(harness.refuses_shortcut_without_ao_best EXIT nonzero MATCH "--shortcut: shortcuts AO-B-EST's solutions between rounds"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner best --shortcut 10 --queries 1 --time 1)
+    aobest_add_expect_test(harness.refuses_unknown_eval_backend EXIT nonzero MATCH "--eval-backend: no scene 'toy-peg' on backend 'warp'"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --eval-backend warp --queries 1 --time 1)
+    # At a rate the toy's plans reach (about 80 %), every query returns a plan that passed.
+    aobest_add_expect_test(harness.held_out_check EXIT 0 MATCH "held-out check passed +2 of 2 queries"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner best --held-out 20 --held-out-min 0.5
+            --queries 2 --time 5 --rollouts 20)
     # --set replaces scene-file members before the file is read: what it sets
     # is checked like the file, and errors point at the object in the file.
-    add_test(NAME harness.set_is_checked_as_the_file
-        COMMAND aobest-bench --scene-file "${PROJECT_SOURCE_DIR}/examples/scenes/toy-peg.json" --backend analytic
+    aobest_add_expect_test(harness.set_is_checked_as_the_file EXIT nonzero MATCH "sampler.max_duration_s: value 0.01 must be >= sampler.min_duration_s = 0.05 \\(.*toy-peg.json:[0-9]+\\)"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene-file "${PROJECT_SOURCE_DIR}/examples/scenes/toy-peg.json" --backend analytic
             --set sampler.max_duration_s=0.01 --queries 1 --time 1)
-    set_tests_properties(harness.set_is_checked_as_the_file PROPERTIES
-        PASS_REGULAR_EXPRESSION "sampler.max_duration_s: value 0.01 must be >= sampler.min_duration_s = 0.05 \\(.*toy-peg.json:[0-9]+\\)")
-    add_test(NAME harness.set_refuses_a_path_through_a_value
-        COMMAND aobest-bench --scene-file "${PROJECT_SOURCE_DIR}/examples/scenes/toy-peg.json" --backend analytic
+    aobest_add_expect_test(harness.set_refuses_a_path_through_a_value EXIT nonzero MATCH "--set goal.fraction.x: 'x' is not inside an object"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene-file "${PROJECT_SOURCE_DIR}/examples/scenes/toy-peg.json" --backend analytic
             --set goal.fraction.x=1 --queries 1 --time 1)
-    set_tests_properties(harness.set_refuses_a_path_through_a_value PROPERTIES
-        PASS_REGULAR_EXPRESSION "--set goal.fraction.x: 'x' is not inside an object")
     find_package(Python3 COMPONENTS Interpreter)
     if(Python3_Interpreter_FOUND)
         add_test(NAME harness.eval_json_both_readings
@@ -110,11 +130,11 @@ if(TARGET aobest-bench)
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/eval_json.cmake)
     endif()
     if(TARGET aobest::bullet AND TARGET aobest::simbody)
-        add_test(NAME harness.cross_engine_rollouts
-            COMMAND aobest-bench --scene peg-3d --backend bullet --eval-backend simbody --planner est
+        aobest_add_expect_test(harness.cross_engine_rollouts EXIT 0
+            MATCH "backend bullet \\(rollouts on simbody\\).*solve rate +1.000"
+            MATCH_2 "mean Monte-Carlo success [01]\\.[0-9][0-9][0-9] strict"
+            COMMAND $<TARGET_FILE:aobest-bench> --scene peg-3d --backend bullet --eval-backend simbody --planner est
                 --queries 1 --time 20 --rollouts 10 --threads 2)
-        set_tests_properties(harness.cross_engine_rollouts PROPERTIES
-            PASS_REGULAR_EXPRESSION "backend bullet \\(rollouts on simbody\\).*solve rate +1.000")
     endif()
 endif()
 

@@ -16,6 +16,7 @@
 #include "aobest/cost/spring_work.hpp"
 #include "aobest/planners/ao_x.hpp"
 #include "aobest/planners/best.hpp"
+#include "aobest/planners/best_params.hpp"
 #include "aobest/planners/held_out_check.hpp"
 #include "aobest/planners/replay.hpp"
 #include "aobest/sampling/grid_cell_map.hpp"
@@ -23,6 +24,7 @@
 
 #include "aobest/models/assembly_dynamics.hpp"
 #include "aobest/models/assembly_task.hpp"
+#include "aobest/models/assembly_planner.hpp"
 #include "aobest/models/monte_carlo.hpp"
 #include "aobest/models/particle_goal_ball.hpp"
 

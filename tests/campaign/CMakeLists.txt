@@ -14,10 +14,10 @@ set(results "${CMAKE_CURRENT_BINARY_DIR}/results")
 file(MAKE_DIRECTORY "${results}")
 
 foreach(figure fig4 fig6 table1 fig2)
-    add_test(NAME campaign.quick_${figure}
+    aobest_add_expect_test(campaign.quick_${figure} EXIT 0 MATCH "wrote [^ ]*${figure}\\.json"
         COMMAND ${launch} $<TARGET_FILE:aobest-campaign> ${figure} --quick --out "${results}/${figure}.json")
     set_tests_properties(campaign.quick_${figure} PROPERTIES
-        ENVIRONMENT "${mpi_environment}" PASS_REGULAR_EXPRESSION "wrote " FIXTURES_SETUP campaign_results)
+        ENVIRONMENT "${mpi_environment}" FIXTURES_SETUP campaign_results)
 endforeach()
 
 add_test(NAME campaign.ranks_agree
@@ -37,13 +37,13 @@ add_test(NAME campaign.levers_in_json
     COMMAND "${CMAKE_COMMAND}" "-DCAMPAIGN=$<TARGET_FILE:aobest-campaign>"
         "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/levers" -P "${CMAKE_CURRENT_SOURCE_DIR}/levers_in_json.cmake")
 
-add_test(NAME campaign.refuses_levers_without_their_lines COMMAND aobest-campaign fig4 --quick --held-out 10)
-set_tests_properties(campaign.refuses_levers_without_their_lines PROPERTIES
-    PASS_REGULAR_EXPRESSION "--held-out: checks B-EST lines, and campaign fig4 has none")
+aobest_add_expect_test(campaign.refuses_levers_without_their_lines EXIT nonzero
+    MATCH "--held-out: checks B-EST lines, and campaign fig4 has none"
+    COMMAND $<TARGET_FILE:aobest-campaign> fig4 --quick --held-out 10)
 
-add_test(NAME campaign.refuses_unknown_campaign COMMAND aobest-campaign fig9 --quick)
-set_tests_properties(campaign.refuses_unknown_campaign PROPERTIES
-    PASS_REGULAR_EXPRESSION "campaign 'fig9' is not one of fig4, fig5, fig6, table1, fig2")
+aobest_add_expect_test(campaign.refuses_unknown_campaign EXIT nonzero
+    MATCH "campaign 'fig9' is not one of fig4, fig5, fig6, table1, fig2"
+    COMMAND $<TARGET_FILE:aobest-campaign> fig9 --quick)
 
 # The plots need Debian's python3 with python3-matplotlib.
 find_program(AOBEST_PLOT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

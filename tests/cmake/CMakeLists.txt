@@ -11,36 +11,32 @@ set_tests_properties(consumer.install PROPERTIES FIXTURES_SETUP aobest_installed
 # A consumer project that finds the installed package; it passes when its
 # program prints `expected` (a regular expression).
 function(aobest_find_package_consumer name expected)
-    add_test(NAME consumer.${name}
+    aobest_add_expect_test(consumer.${name} EXIT 0 MATCH "${expected}"
         COMMAND "${CMAKE_CTEST_COMMAND}"
             --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/${name}" "${CMAKE_CURRENT_BINARY_DIR}/${name}"
             --build-generator "${CMAKE_GENERATOR}"
             --build-options "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=Release"
             --test-command consumer)
-    set_tests_properties(consumer.${name} PROPERTIES
-        FIXTURES_REQUIRED aobest_installed
-        PASS_REGULAR_EXPRESSION "${expected}")
+    set_tests_properties(consumer.${name} PROPERTIES FIXTURES_REQUIRED aobest_installed)
 endfunction()
 
-aobest_find_package_consumer(find_package "consumer: [0-9]+ iterations")
+aobest_find_package_consumer(find_package "consumer: 200 iterations, [0-9]+ nodes")
 
-add_test(NAME consumer.find_package_missing_component
+aobest_add_expect_test(consumer.find_package_missing_component EXIT nonzero
+    MATCH "component 'warp_drive' is not installed"
     COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_SOURCE_DIR}/missing_component"
         -B "${CMAKE_CURRENT_BINARY_DIR}/missing_component" "-DCMAKE_PREFIX_PATH=${prefix}")
-set_tests_properties(consumer.find_package_missing_component PROPERTIES
-    FIXTURES_REQUIRED aobest_installed
-    PASS_REGULAR_EXPRESSION "component 'warp_drive' is not installed")
+set_tests_properties(consumer.find_package_missing_component PROPERTIES FIXTURES_REQUIRED aobest_installed)
 
-add_test(NAME consumer.add_subdirectory
+aobest_add_expect_test(consumer.add_subdirectory EXIT 0 MATCH "consumer: 200 iterations, [0-9]+ nodes"
     COMMAND "${CMAKE_CTEST_COMMAND}"
         --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/add_subdirectory" "${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory"
         --build-generator "${CMAKE_GENERATOR}"
         --build-options "-DAOBEST_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DCMAKE_BUILD_TYPE=Release"
         --test-command consumer)
-set_tests_properties(consumer.add_subdirectory PROPERTIES PASS_REGULAR_EXPRESSION "consumer: [0-9]+ iterations")
 
 if(TARGET aobest::bullet)
-    aobest_find_package_consumer(find_package_bullet "consumer: peg rests at")
+    aobest_find_package_consumer(find_package_bullet "consumer: peg rests at z = -0\\.00(49|50|51) m")
 endif()
 if(TARGET aobest::simbody)
     aobest_find_package_consumer(find_package_simbody

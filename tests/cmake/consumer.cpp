@@ -7,8 +7,7 @@
 
 int main() {
     const auto toy = aobest::analytic::toy_peg();
-    const aobest::AssemblyDynamics<aobest::analytic::PlanarBoxEngine> dynamics(
-        aobest::analytic::PlanarBoxEngine(toy.scene), toy.task.assembly);
+    const auto dynamics = aobest::make_dynamics(aobest::analytic::PlanarBoxEngine(toy.scene), toy.task);
     auto planner = aobest::make_best(dynamics, toy.task, toy.task.start_belief(4, 1), 1);
     aobest::Termination stop = aobest::Termination::after_iterations(200);
     const auto plan = planner.plan(stop);

@@ -1,9 +1,7 @@
 // Compile-time checks: every shipped type models its concept, and archetypes
-// missing one requirement do not. This file passing to compile is the test;
-// the test case below only makes the run visible in ctest.
+// missing one requirement do not. This file compiling is the test: ctest's
+// static.concept_checks builds it (tests/CMakeLists.txt).
 #include "static/archetypes.hpp"
-
-#include <doctest/doctest.h>
 
 namespace {
 
@@ -71,5 +69,3 @@ static_assert(!DynamicsBackend<analytic::PlanarBoxEngine>);
 static_assert(!ContactEngine<AnalyticDynamics>);
 
 }  // namespace
-
-TEST_CASE("concept checks compiled") { CHECK(true); }

@@ -38,7 +38,7 @@ struct FreeSpaceTask {
     AssemblyTask task;
     AnalyticDynamics dynamics;
 
-    FreeSpaceTask() : task(make_task()), dynamics(analytic::PlanarBoxEngine(peg_scene()), task.assembly) {}
+    FreeSpaceTask() : task(make_task()), dynamics(make_dynamics(analytic::PlanarBoxEngine(peg_scene()), task)) {}
 
     [[nodiscard]] AssemblyBest<AnalyticDynamics> planner(std::uint64_t seed, std::size_t particles = 4) const {
         return make_best(dynamics, task, task.start_belief(particles, seed), seed);

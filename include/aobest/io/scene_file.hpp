@@ -33,7 +33,7 @@ struct ContactSettings {
 };
 
 /// A mesh file placed in the part's or the environment's frame; its pieces
-/// are read by the backend that uses them (see io/obj_mesh.hpp).
+/// are read by the backend that uses them (see backends/bullet/obj_mesh.hpp).
 struct MeshRef {
     std::string path;    ///< resolved against the scene file's directory
     double scale = 1.0;  ///< file units to metres (0.001 for millimetres), > 0

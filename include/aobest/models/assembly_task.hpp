@@ -1,8 +1,9 @@
 #pragma once
 // AssemblyTask: everything about one assembly problem besides the physics
 // engine's scene: start and goal, uncertainty, gains and limits, and the
-// planner's set-up. Scenes (the toy peg, later the files of the benchmarks)
-// fill one; `make_best` turns it and a dynamics into a B-EST planner.
+// planner's set-up. Scenes (the toy peg, the scene files) fill one;
+// `make_dynamics` turns it and a contact engine into the assembly model, and
+// `make_best` (models/assembly_planner.hpp) that model into a B-EST planner.
 
 #include "aobest/belief/grasp_noise.hpp"
 #include "aobest/cost/spring_work.hpp"
@@ -10,8 +11,7 @@
 #include "aobest/models/assembly_dynamics.hpp"
 #include "aobest/models/monte_carlo.hpp"
 #include "aobest/models/particle_goal_ball.hpp"
-#include "aobest/planners/best.hpp"
-#include "aobest/sampling/grid_cell_map.hpp"
+#include "aobest/planners/best_params.hpp"
 #include "aobest/sampling/piecewise_linear_velocity.hpp"
 
 #include <cstdint>
@@ -103,28 +103,6 @@ template <ContactEngine Engine>
 template <ContactEngine Engine>
 [[nodiscard]] AssemblyDynamics<Engine> make_planning_dynamics(Engine engine, const AssemblyTask& task) {
     return AssemblyDynamics<Engine>(std::move(engine), task.planning_assembly(), SpringWork(task.time_rate_W));
-}
-
-using GridCellMap6 = GridCellMap<6>;
-
-template <class Dynamics>
-using AssemblyBest = Best<Dynamics, ParticleGoalBall, PiecewiseLinearVelocity, GridCellMap6>;
-
-/// B-EST over `dynamics` for `task`, from `start`, seeded with `seed`.
-template <class Dynamics>
-[[nodiscard]] AssemblyBest<Dynamics> make_best(const Dynamics& dynamics, const AssemblyTask& task,
-                                               ParticleBelief start, std::uint64_t seed) {
-    if (task.sampler.dof != task.dof)
-        detail::refuse("sampler.dof", std::string(to_string(task.sampler.dof)),
-                       "differs from the task's dof " + std::string(to_string(task.dof)));
-    if (task.planner.directed_share > 0.0 && !task.assembly.bounds.finite())
-        detail::refuse("planner.directed_share", detail::describe(task.planner.directed_share),
-                       "needs finite bounds.min_position_m and bounds.max_position_m to draw targets in");
-    dynamics.check_start(start);
-    return AssemblyBest<Dynamics>(dynamics, ParticleGoalBall(task.planning_goal()),
-                                  PiecewiseLinearVelocity(task.sampler, dynamics.time_step(), task.assembly.bounds),
-                                  GridCellMap6(task.cell_size), std::move(start), task.planner,
-                                  Rng::derive_seed(seed, 0xB357));
 }
 
 }  // namespace aobest

@@ -56,6 +56,7 @@
 #include "aobest/concepts/goal_region.hpp"
 #include "aobest/detail/thread_pool.hpp"
 #include "aobest/errors.hpp"
+#include "aobest/planners/best_params.hpp"
 #include "aobest/planners/closest_nodes.hpp"
 #include "aobest/planners/plan.hpp"
 #include "aobest/planners/search_tree.hpp"
@@ -75,65 +76,6 @@
 
 namespace aobest {
 
-struct BestParams {
-    /// isValid: the fraction of the N particles that must survive, in (0, 1].
-    /// A node below the goal's γ can never reach the goal; default 1 keeps
-    /// only beliefs in which no particle broke the wrench limit.
-    double min_surviving_fraction = 1.0;
-    /// T_max of the paper (Sec. III-B): longest trajectory considered, > 0.
-    double max_plan_duration_s = 30.0;
-    /// Resolution of the cost axis AO-x adds: cell size = bound / cost_cells, > 0.
-    double cost_cells = 8.0;
-    /// Share of the parents drawn from the nodes closest to the goal, in [0, 1).
-    double goal_bias = 0.1;
-    /// Expand each new node near the goal with the stop controls too (needs an
-    /// `ApproachableGoal` and a `StoppingSampler`).
-    bool stop_near_goal = true;
-    /// How many of the closest nodes the goal bias draws from, >= 1.
-    std::size_t guide_nodes = 8;
-    /// Edge of the cells along the belief's spread (`SpreadBelief`,
-    /// `SpreadCellMap`), > 0 in the belief's units (m for particles), or 0
-    /// for cells over the projection (and cost) alone, as in the paper.
-    double spread_cell = 0.0;
-    /// Share of the expansions drawn as RRT does, in [0, 1): the node whose
-    /// projection is nearest a random target, with a control steered toward
-    /// it (needs a `SteeringSampler`). 0 draws every expansion as EST does.
-    double directed_share = 0.0;
-    /// Expansions drawn together and integrated concurrently, >= 1. All
-    /// parents of a batch are drawn before any of its children joins the
-    /// tree, so the tree depends on the batch size (1: Algorithm 1 as
-    /// written) but not on the threads.
-    std::size_t batch_size = 1;
-    /// Threads B-EST integrates on, counting the caller, >= 1: the
-    /// expansions of a batch when batch_size > 1, else the particles of the
-    /// one expansion. One pool serves both levels (the dynamics takes it
-    /// through `PoolDynamics`), so they never nest; the tree does not depend
-    /// on it.
-    std::size_t threads = 1;
-    /// Tell the dynamics isValid's limits before integrating, so that it stops
-    /// a segment once the child is lost (`AbandoningDynamics`), and skip the
-    /// physics of a segment that ends past T_max. The tree is the same either
-    /// way; false simulates every segment to its end, as Algorithm 1 reads.
-    bool abandon_lost_segments = true;
-
-    void validate() const {
-        require_in_left_open("planner.min_surviving_fraction", min_surviving_fraction, 0.0, 1.0);
-        require_non_negative("planner.goal_bias", goal_bias);
-        if (!(goal_bias < 1.0))
-            detail::refuse("planner.goal_bias", detail::describe(goal_bias), "must be < 1: the cells keep the tree complete");
-        require_nonzero_count("planner.guide_nodes", guide_nodes);
-        require_non_negative("planner.spread_cell", spread_cell);
-        require_non_negative("planner.directed_share", directed_share);
-        if (!(directed_share < 1.0))
-            detail::refuse("planner.directed_share", detail::describe(directed_share),
-                           "must be < 1: the cells keep the tree complete");
-        require_nonzero_count("planner.batch_size", batch_size);
-        require_nonzero_count("planner.threads", threads);
-        require_positive("planner.max_plan_duration_s", max_plan_duration_s);
-        require_positive("planner.cost_cells", cost_cells);
-    }
-};
-
 /// Where B-EST's expansions went: each tried expansion is counted once, as
 /// accepted or under the first isValid rule it broke.
 struct ExpansionStats {
@@ -148,19 +90,6 @@ struct ExpansionStats {
         return accepted + out_of_bounds + too_long + over_cost + too_few_survivors;
     }
 };
-
-/// The paper's Algorithm 1 as written, from `params`: parents through the
-/// cells only, random controls only, one expansion at a time. The isValid
-/// limits (survivors, T_max, cost bound) are kept; threads and abandoning
-/// lost segments do not change the tree and are kept too.
-[[nodiscard]] inline BestParams algorithm1(BestParams params) {
-    params.goal_bias = 0.0;
-    params.stop_near_goal = false;
-    params.spread_cell = 0.0;
-    params.directed_share = 0.0;
-    params.batch_size = 1;
-    return params;
-}
 
 template <DynamicsBackend Dynamics, GoalRegion<typename Dynamics::belief_type> Goal,
           ControlSampler<typename Dynamics::belief_type, typename Dynamics::control_type> Sampler,

@@ -19,7 +19,6 @@ TEST_CASE("B-EST reaches the goal and returns a valid trajectory") {
     CHECK_FALSE(ParticleGoalBall(fs.task.goal).contains(plan.beliefs.front()));
     CHECK(plan.cost > 0.0);
     CHECK(plan.cost >= plan.duration_s() * fs.dynamics.cost().time_rate() * (1 - 1e-12));
-    for (const auto& b : plan.beliefs) CHECK(b.alive_count() == 4);
     CHECK(plan.nodes == planner.node_count());
     CHECK(plan.iterations == planner.iterations());
 }

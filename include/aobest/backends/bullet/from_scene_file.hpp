@@ -1,9 +1,9 @@
 #pragma once
 // A Bullet scene from a scene file (io/scene_file.hpp); mesh files are read
-// here, each object of an OBJ file one convex piece (io/obj_mesh.hpp).
+// here, each object of an OBJ file one convex piece (backends/bullet/obj_mesh.hpp).
 
 #include "aobest/backends/bullet/bullet_engine.hpp"
-#include "aobest/io/obj_mesh.hpp"
+#include "aobest/backends/bullet/obj_mesh.hpp"
 #include "aobest/io/scene_file.hpp"
 
 #include <vector>

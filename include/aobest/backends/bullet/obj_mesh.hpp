@@ -1,6 +1,7 @@
 #pragma once
 // Wavefront OBJ files as convex pieces, read with tinyobjloader (Debian's
-// libtinyobjloader-dev; the `aobest::bullet` target links it).
+// libtinyobjloader-dev), which only the `aobest::bullet` target links:
+// meshes are read by the Bullet backend alone.
 //
 // Each object or group of the file (`o` / `g`) is one convex piece: its
 // collision shape is the convex hull of the vertices its faces use. A

@@ -1,0 +1,43 @@
+#pragma once
+// The B-EST planner of an assembly task: the task's goal ball, control
+// sampler and cells around a dynamics made by `make_planning_dynamics`
+// (models/assembly_task.hpp).
+
+#include "aobest/belief/particle_belief.hpp"
+#include "aobest/errors.hpp"
+#include "aobest/models/assembly_task.hpp"
+#include "aobest/models/particle_goal_ball.hpp"
+#include "aobest/planners/best.hpp"
+#include "aobest/sampling/grid_cell_map.hpp"
+#include "aobest/sampling/piecewise_linear_velocity.hpp"
+#include "aobest/sampling/random.hpp"
+
+#include <cstdint>
+#include <string>
+#include <utility>
+
+namespace aobest {
+
+using GridCellMap6 = GridCellMap<6>;
+
+template <class Dynamics>
+using AssemblyBest = Best<Dynamics, ParticleGoalBall, PiecewiseLinearVelocity, GridCellMap6>;
+
+/// B-EST over `dynamics` for `task`, from `start`, seeded with `seed`.
+template <class Dynamics>
+[[nodiscard]] AssemblyBest<Dynamics> make_best(const Dynamics& dynamics, const AssemblyTask& task,
+                                               ParticleBelief start, std::uint64_t seed) {
+    if (task.sampler.dof != task.dof)
+        detail::refuse("sampler.dof", std::string(to_string(task.sampler.dof)),
+                       "differs from the task's dof " + std::string(to_string(task.dof)));
+    if (task.planner.directed_share > 0.0 && !task.assembly.bounds.finite())
+        detail::refuse("planner.directed_share", detail::describe(task.planner.directed_share),
+                       "needs finite bounds.min_position_m and bounds.max_position_m to draw targets in");
+    dynamics.check_start(start);
+    return AssemblyBest<Dynamics>(dynamics, ParticleGoalBall(task.planning_goal()),
+                                  PiecewiseLinearVelocity(task.sampler, dynamics.time_step(), task.assembly.bounds),
+                                  GridCellMap6(task.cell_size), std::move(start), task.planner,
+                                  Rng::derive_seed(seed, 0xB357));
+}
+
+}  // namespace aobest
