@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Which fresh grasps a plan fails, and how: reads aobest-bench JSON files
-(written with --json, rollouts > 0) and prints, over their solved queries,
+(written with --json, rollouts > 0), or one line of an aobest-campaign JSON
+file (--line SCENE/PLANNER[/N], --evaluation NAME), and prints, over the solved
+queries,
 
   - how the rollouts ended: assembled within the limit, removed by the
     strict reading (and in which segment of the plan, as a share of its
@@ -12,9 +14,12 @@
     for successes.
 
     examples/plots/rollout_failures.py peg-3d.json [more.json ...]
+    examples/plots/rollout_failures.py --line peg-5d/ao-best --evaluation simbody-100 table1.json.gz
 """
 import argparse
 import json
+
+from results_file import open_results
 
 AXES = ["x", "y", "z", "rx", "ry", "rz"]
 
@@ -33,19 +38,37 @@ def beyond(vector, low, high, axes):
     return [a for a in axes if vector[a] < low[a] or vector[a] > high[a]]
 
 
-def analyse(paths, radius):
+def evaluated_queries(data, line, evaluation):
+    """(query, its rollouts) of a bench file, or of one line and evaluation of a campaign file."""
+    if "groups" not in data:
+        return [(q, q.get("rollouts")) for q in data["queries"]]
+    scene, planner, particles = (line.split("/") + [None])[:3]
+    groups = [g for g in data["groups"] if g["scene"] == scene and g["planner"] == planner
+              and (particles is None or g["particles"] == int(particles))]
+    if not groups:
+        raise SystemExit("--line: no line '%s' in this campaign" % line)
+    group = groups[0]
+    if evaluation not in group["evaluations"]:
+        raise SystemExit("--evaluation: '%s' is not one of %s" % (evaluation, ", ".join(group["evaluations"])))
+    e = group["evaluations"].index(evaluation)
+    return [(q, q["rollouts"][e]) for q in group["queries"] if q.get("selected", True) and "rollouts" in q]
+
+
+def analyse(paths, radius, line=None, evaluation=None):
     totals = {"rollouts": 0, "strict_success": 0, "removed": 0, "executed_only": 0, "outside": 0, "moving": 0}
     removal_position = []  # segment index / segments, per removed rollout
+    outside_distance = []  # final distance from the goal, per rollout not assembled
     beyond_counts = {"failed": [0, 0], "succeeded": [0, 0]}  # [beyond on some axis, all]
     per_axis = {}
     for path in paths:
-        with open(path) as f:
+        with open_results(path) as f:
             data = json.load(f)
-        for q in data["queries"]:
-            if not q["solved"] or "rollouts" not in q or not q["rollouts"]["assembled"]:
+        if "groups" in data and not (line and evaluation):
+            raise SystemExit("%s is a campaign file: give --line and --evaluation" % path)
+        for q, rolled in evaluated_queries(data, line, evaluation):
+            if not q["solved"] or not rolled or not rolled["assembled"]:
                 continue
             planned = grasp_vectors(q["planning_grasps"])
-            rolled = q["rollouts"]
             fresh = grasp_vectors(rolled["grasps"])
             axes = free_axes(planned + fresh)
             low = [min(v[a] for v in planned) for a in range(6)]
@@ -63,6 +86,7 @@ def analyse(paths, radius):
                     if assembled:
                         totals["executed_only"] += 1
                 if not assembled:
+                    outside_distance.append(rolled["goal_distance_m"][i])
                     if rolled["goal_distance_m"][i] >= radius:
                         totals["outside"] += 1
                     else:
@@ -73,7 +97,12 @@ def analyse(paths, radius):
                 beyond_counts[key][1] += 1
                 for a in outside:
                     per_axis.setdefault(AXES[a], [0, 0])[0 if key == "failed" else 1] += 1
-    return totals, removal_position, beyond_counts, per_axis
+    return totals, removal_position, outside_distance, beyond_counts, per_axis
+
+
+def quartiles(values):
+    values = sorted(values)
+    return tuple(values[int(q * (len(values) - 1))] for q in (0.25, 0.5, 0.75))
 
 
 def share(k, n):
@@ -82,11 +111,15 @@ def share(k, n):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("json", nargs="+", help="aobest-bench --json files")
+    parser.add_argument("json", nargs="+", help="aobest-bench --json files, or one aobest-campaign file")
+    parser.add_argument("--line", help="campaign files: the line, as SCENE/PLANNER[/N] (e.g. peg-5d/ao-best, "
+                                       "peg-3d/best/12; without N the first such line)")
+    parser.add_argument("--evaluation", help="campaign files: the rollouts, e.g. simbody-100")
     parser.add_argument("--radius", type=float, default=0.001,
                         help="the goal ball's radius in m, to tell 'outside' from 'not at rest' (default 0.001)")
     args = parser.parse_args()
-    totals, removal_position, beyond_counts, per_axis = analyse(args.json, args.radius)
+    totals, removal_position, outside_distance, beyond_counts, per_axis = analyse(args.json, args.radius, args.line,
+                                                                                args.evaluation)
     n = totals["rollouts"]
     if n == 0:
         print("no evaluated rollouts in these files (run aobest-bench with --rollouts and --json)")
@@ -98,9 +131,10 @@ def main():
     print("  not assembled, outside the ball:    %s" % share(totals["outside"], n))
     print("  not assembled, in it but moving:    %s" % share(totals["moving"], n))
     if removal_position:
-        removal_position.sort()
-        quartiles = [removal_position[int(q * (len(removal_position) - 1))] for q in (0.25, 0.5, 0.75)]
-        print("  removed at segment / segments: quartiles %.2f, %.2f, %.2f" % tuple(quartiles))
+        print("  removed at segment / segments: quartiles %.2f, %.2f, %.2f" % quartiles(removal_position))
+    if outside_distance:
+        print("  not assembled, final distance from the goal: quartiles %.1f, %.1f, %.1f mm"
+              % tuple(1e3 * d for d in quartiles(outside_distance)))
     failed, succeeded = beyond_counts["failed"], beyond_counts["succeeded"]
     print("grasp beyond the planned grasps' range on some free axis:")
     print("  failed rollouts:     %s of %d" % (share(failed[0], failed[1]), failed[1]))
