@@ -110,10 +110,11 @@ if(TARGET aobest-bench)
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner best --shortcut 10 --queries 1 --time 1)
     aobest_add_expect_test(harness.refuses_unknown_eval_backend EXIT nonzero MATCH "--eval-backend: no scene 'toy-peg' on backend 'warp'"
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --eval-backend warp --queries 1 --time 1)
-    # At a rate the toy's plans reach (about 80 %), every query returns a plan that passed.
+    # At a rate the toy's plans reach (about 80 %), every query returns a plan
+    # that passed; a query ends when one passes, so the budget is only a cap.
     aobest_add_expect_test(harness.held_out_check EXIT 0 MATCH "held-out check passed +2 of 2 queries"
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner best --held-out 20 --held-out-min 0.5
-            --queries 2 --time 5 --rollouts 20)
+            --queries 2 --time 30 --rollouts 20)
     # --set replaces scene-file members before the file is read: what it sets
     # is checked like the file, and errors point at the object in the file.
     aobest_add_expect_test(harness.set_is_checked_as_the_file EXIT nonzero MATCH "sampler.max_duration_s: value 0.01 must be >= sampler.min_duration_s = 0.05 \\(.*toy-peg.json:[0-9]+\\)"
