@@ -9,7 +9,7 @@ add_test(NAME consumer.install
 set_tests_properties(consumer.install PROPERTIES FIXTURES_SETUP aobest_installed)
 
 # A consumer project that finds the installed package; it passes when its
-# program prints `expected` (a regular expression).
+# program exits 0 and prints `expected` (a regular expression).
 function(aobest_find_package_consumer name expected)
     aobest_add_expect_test(consumer.${name} EXIT 0 MATCH "${expected}"
         COMMAND "${CMAKE_CTEST_COMMAND}"
