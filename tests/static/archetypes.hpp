@@ -115,4 +115,26 @@ struct EngineOf {
     [[nodiscard]] DofProjection dof() const { return DofProjection::spatial6; }
 };
 
+/// What AO-x reads of a plan, and a plan without its timing.
+struct Plan {
+    [[nodiscard]] bool solved() const { return false; }
+    double cost = 0.0;
+    double elapsed_s = 0.0;
+    std::size_t iterations = 0;
+    std::size_t nodes = 0;
+};
+struct PlanWithoutTiming {
+    [[nodiscard]] bool solved() const { return false; }
+    double cost = 0.0;
+};
+
+template <class PlanT>
+struct PlannerOf {
+    using plan_type = PlanT;
+    PlanT plan(Termination&, double) { return {}; }
+    void prune_above(double) {}
+    void restart() {}
+    [[nodiscard]] std::size_t iterations() const { return 0; }
+};
+
 }  // namespace aobest::archetype

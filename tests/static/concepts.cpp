@@ -62,6 +62,9 @@ static_assert(!CellMap<at::CellsWithoutCostAxis, at::Belief::projection_type>);
 static_assert(!CostFunction<at::CostWithoutTimeRate, at::Sample>);
 static_assert(!ContactEngine<at::EngineOf<at::WorldWithoutStep>>);
 static_assert(!GoalRegion<at::Sampler, at::Belief>);
+// AO-x needs to know when and after how much search each solution came.
+static_assert(FeasiblePlanner<at::PlannerOf<at::Plan>>);
+static_assert(!FeasiblePlanner<at::PlannerOf<at::PlanWithoutTiming>>);
 // A cost of the wrong sample type.
 static_assert(!CostFunction<SpringWork, at::Sample>);
 // Shipped types are not models of each other's concepts.

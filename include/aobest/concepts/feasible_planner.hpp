@@ -27,10 +27,15 @@ concept FeasiblePlanner = requires(P& planner, const P& const_planner, Terminati
     { planner.prune_above(bound) } -> std::same_as<void>;
     { planner.restart() } -> std::same_as<void>;
     { const_planner.iterations() } -> std::convertible_to<std::size_t>;
-    { const_planner.node_count() } -> std::convertible_to<std::size_t>;
-} && requires(const typename P::plan_type& plan) {
+} && std::default_initializable<typename P::plan_type> && std::movable<typename P::plan_type> &&
+    requires(const typename P::plan_type& plan) {
+    // AO-x keeps the best plan and reports, per solution, when it came
+    // (elapsed_s), after how many iterations and with how many nodes.
     { plan.solved() } -> std::convertible_to<bool>;
     { plan.cost } -> std::convertible_to<double>;
+    { plan.elapsed_s } -> std::convertible_to<double>;
+    { plan.iterations } -> std::convertible_to<std::size_t>;
+    { plan.nodes } -> std::convertible_to<std::size_t>;
 };
 
 /// Refinement `RefiningPlanner`: the planner can also improve the solution

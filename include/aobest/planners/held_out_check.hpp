@@ -86,7 +86,7 @@ HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& 
     HeldOutResult<typename Planner::plan_type> result;
     double best_score = -1.0;
     while (!stop.reached(planner.iterations())) {
-        auto candidate = planner.plan(stop);
+        auto candidate = planner.plan(stop, std::numeric_limits<double>::infinity());
         if (!candidate.solved()) {
             if (result.candidates == 0) result.best = std::move(candidate);
             break;
