@@ -16,9 +16,12 @@ if(NOT IS_DIRECTORY "${INCLUDE_DIR}/aobest")
 endif()
 
 # The layer of a header: io, planners, ..., backends/bullet; "core" for the
-# headers at the top of aobest/.
+# headers at the top of aobest/; "parameters" for a planner's parameter
+# struct (planners/*_params.hpp), plain data below every other layer.
 function(layer_of header out)
-    if(header MATCHES "^aobest/backends/([^/]+)/")
+    if(header MATCHES "^aobest/planners/[^/]+_params\\.hpp$")
+        set(${out} "parameters" PARENT_SCOPE)
+    elseif(header MATCHES "^aobest/backends/([^/]+)/")
         set(${out} "backends/${CMAKE_MATCH_1}" PARENT_SCOPE)
     elseif(header MATCHES "^aobest/([^/]+)/")
         set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
@@ -30,7 +33,7 @@ endfunction()
 # The layers a header of `layer` must not reach; a backend is matched by
 # its prefix "backends/".
 function(forbidden_for layer out)
-    if(layer MATCHES "^(core|concepts|belief|sampling|cost|planners|models|geometry|detail)$")
+    if(layer MATCHES "^(core|parameters|concepts|belief|sampling|cost|planners|models|geometry|detail)$")
         set(${out} "io;backends/" PARENT_SCOPE)
     elseif(layer STREQUAL "io")
         set(${out} "planners;backends/" PARENT_SCOPE)
@@ -81,13 +84,10 @@ foreach(header IN LISTS headers)
             set(parent_${included_key} "${current}")
             list(APPEND queue "${included}")
             layer_of("${included}" reached)
-            set(allowed FALSE)
-            if(reached STREQUAL layer OR included MATCHES "^aobest/planners/[^/]+_params\\.hpp$")
-                set(allowed TRUE)
-            endif()
             foreach(prefix IN LISTS forbidden)
                 string(FIND "${reached}" "${prefix}" at)
-                if(at EQUAL 0 AND NOT allowed AND NOT prefix IN_LIST reported)
+                # A backend may include its own headers.
+                if(at EQUAL 0 AND NOT reached STREQUAL layer AND NOT prefix IN_LIST reported)
                     list(APPEND reported "${prefix}")
                     set(chain "${included}")
                     set(step "${current}")
@@ -102,11 +102,6 @@ foreach(header IN LISTS headers)
             endforeach()
         endforeach()
     endwhile()
-    # Parents are per search.
-    foreach(reached IN LISTS seen)
-        string(MAKE_C_IDENTIFIER "${reached}" reached_key)
-        unset(parent_${reached_key})
-    endforeach()
 endforeach()
 
 list(LENGTH headers count)
