@@ -53,8 +53,10 @@ aobest_add_test_executable(aobest-unit-tests
     unit/planners/held_out_check.cpp
     unit/io/json.cpp
     unit/io/trajectory_export.cpp
-    unit/io/scene_file.cpp)
-target_compile_definitions(aobest-unit-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+    unit/io/scene_file.cpp
+    unit/io/scene_fields.cpp)
+target_compile_definitions(aobest-unit-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
+    AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 
 # The concept checks are static_asserts: the test is building them, outside
 # the default build so that a failing check fails this test, not the build.
@@ -71,14 +73,14 @@ aobest_add_test_executable(aobest-analytic-tests
 
 if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
-        backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp)
+        backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp backends/bullet/scene_fields.cpp)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
 
 if(TARGET aobest::simbody)
     aobest_add_test_executable(aobest-simbody-tests backends/simbody/cxx20_headers.cpp
-        backends/simbody/conformance.cpp backends/simbody/peg.cpp)
+        backends/simbody/conformance.cpp backends/simbody/peg.cpp backends/simbody/scene_fields.cpp)
     target_link_libraries(aobest-simbody-tests PRIVATE aobest::simbody)
     target_compile_definitions(aobest-simbody-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()

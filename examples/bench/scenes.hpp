@@ -60,41 +60,6 @@ struct RunnerSettings {
     return settings;
 }
 
-// Gives `value` and everything in it the line `line`.
-inline void place_at_line(json::Value& value, std::size_t line) {
-    value.line = line;
-    if (auto* array = std::get_if<json::Array>(&value.data))
-        for (auto& v : *array) place_at_line(v, line);
-    if (auto* object = std::get_if<json::Object>(&value.data))
-        for (auto& [key, v] : *object) place_at_line(v, line);
-}
-
-/// Replaces (or adds) the member at `path` (dotted, through objects) of a
-/// scene-file document by `value`; refuses a path through a non-object. The
-/// new value takes the line of the object it goes into, so that an error in
-/// it points at that object in the file.
-inline void override_member(json::Value& doc, const std::string& path, json::Value value) {
-    json::Value* at = &doc;
-    std::string_view rest = path;
-    while (true) {
-        auto* object = std::get_if<json::Object>(&at->data);
-        if (object == nullptr) throw UsageError("--set " + path + ": '" + std::string(rest) + "' is not inside an object");
-        const auto dot = rest.find('.');
-        const std::string key(rest.substr(0, dot));
-        auto member = std::find_if(object->begin(), object->end(), [&](const auto& m) { return m.first == key; });
-        if (member == object->end()) {
-            object->emplace_back(key, json::Value{json::Object{}, at->line});
-            member = std::prev(object->end());
-        }
-        if (dot == std::string_view::npos) {
-            place_at_line(value, at->line);
-            member->second = std::move(value);
-            return;
-        }
-        at = &member->second;
-        rest = rest.substr(dot + 1);
-    }
-}
 
 struct SceneEntry {
     std::string scene;
@@ -151,17 +116,24 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
         json::Value doc;
         try {
             doc = json::parse_file(path);
-            for (const auto& [member, text] : settings.overrides)
-                override_member(doc, member, json::parse(text, "--set " + member));
         } catch (const json::ParseError& e) {
             throw InvalidInput("scene_file", e.what());
+        }
+        for (const auto& [member, text] : settings.overrides) {
+            try {
+                override_member(doc, member, json::parse(text, "--set " + member));
+            } catch (const InvalidInput& e) {
+                throw UsageError("--set " + e.field() + ": " + e.message());
+            } catch (const json::ParseError& e) {
+                throw InvalidInput("scene_file", e.what());
+            }
         }
         return read_scene(doc, path);
     }();
     file.task.assembly.threads = settings.threads;
     if (settings.without_contact_spread) file.task.contact_spread = {};
-    SceneFile planning = file;
-    planning.time_step_s = settings.plan_time_step_s > 0.0 ? settings.plan_time_step_s : file.plan_time_step_s;
+    if (settings.plan_time_step_s > 0.0) file.plan_time_step_s = settings.plan_time_step_s;
+    const SceneFile planning = file.planning_scene();
     const std::string name = file.task.name.empty() ? path : file.task.name;
     // Planning at its step and with its margins; rollouts at the file's step, as judged.
     auto runner_on = [&]<class Engine>(auto scene_from) {

@@ -17,10 +17,13 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 namespace aobest {
@@ -30,6 +33,8 @@ struct ContactSettings {
     double friction = 0.3;        ///< Coulomb μ between part and environment, >= 0
     double margin_m = 1e-4;       ///< collision margin (Bullet), > 0
     int solver_iterations = 10;   ///< constraint solver iterations (Bullet), >= 1
+    double part_facet_m = 0.005;        ///< mesh density of the part's boxes (Simbody), > 0
+    double environment_facet_m = 0.01;  ///< mesh density of the environment's boxes (Simbody), > 0
 };
 
 /// A mesh file placed in the part's or the environment's frame; its pieces
@@ -55,6 +60,15 @@ struct SceneFile {
     ContactSettings contact;
     std::size_t particles = 10;         ///< N of B-EST
     double time_budget_s = 60.0;        ///< planning budget per query
+
+    /// The scene as the planner integrates it: stepped at `planner.time_step_s`.
+    /// Build the planning engine from it and the executing one (rollouts,
+    /// checks) from the file itself.
+    [[nodiscard]] SceneFile planning_scene() const {
+        SceneFile planning = *this;
+        planning.time_step_s = plan_time_step_s;
+        return planning;
+    }
 
     /// For backends that take boxes only: refuses the first mesh, naming its
     /// field and file.
@@ -234,6 +248,47 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
 
 }  // namespace detail
 
+namespace detail {
+
+// Gives `value` and everything in it the line `line`.
+inline void place_at_line(json::Value& value, std::size_t line) {
+    value.line = line;
+    if (auto* array = std::get_if<json::Array>(&value.data))
+        for (auto& v : *array) place_at_line(v, line);
+    if (auto* object = std::get_if<json::Object>(&value.data))
+        for (auto& [key, v] : *object) place_at_line(v, line);
+}
+
+}  // namespace detail
+
+/// Replaces (or adds) the member at `path` (dotted, through objects) of a
+/// scene-file document by `value` before it is read (`read_scene`); refuses a
+/// path through a non-object, naming the path. The new value takes the line
+/// of the object it goes into, so that an error in it points at that object
+/// in the file.
+inline void override_member(json::Value& doc, const std::string& path, json::Value value) {
+    json::Value* at = &doc;
+    std::string_view rest = path;
+    while (true) {
+        auto* object = std::get_if<json::Object>(&at->data);
+        if (object == nullptr) throw InvalidInput(path, "'" + std::string(rest) + "' is not inside an object");
+        const auto dot = rest.find('.');
+        const std::string key(rest.substr(0, dot));
+        auto member = std::find_if(object->begin(), object->end(), [&](const auto& m) { return m.first == key; });
+        if (member == object->end()) {
+            object->emplace_back(key, json::Value{json::Object{}, at->line});
+            member = std::prev(object->end());
+        }
+        if (dot == std::string_view::npos) {
+            detail::place_at_line(value, at->line);
+            member->second = std::move(value);
+            return;
+        }
+        at = &member->second;
+        rest = rest.substr(dot + 1);
+    }
+}
+
 /// Reads a scene from parsed JSON; `source` names the file in errors.
 [[nodiscard]] inline SceneFile read_scene(const json::Value& doc, const std::string& source) {
     std::map<std::string, std::size_t> lines;
@@ -308,6 +363,8 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
     std::size_t iterations = static_cast<std::size_t>(scene.contact.solver_iterations);
     contact.count("solver_iterations", iterations);
     scene.contact.solver_iterations = static_cast<int>(iterations);
+    contact.number("part_facet_m", scene.contact.part_facet_m);
+    contact.number("environment_facet_m", scene.contact.environment_facet_m);
     contact.finish();
     auto sampler = root.object("sampler", empty);
     sampler.number("max_linear_speed_mps", task.sampler.max_linear_speed_mps);
@@ -369,6 +426,8 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
         require_non_negative("contact.friction", scene.contact.friction);
         require_positive("contact.margin_m", scene.contact.margin_m);
         require_nonzero_count("contact.solver_iterations", iterations);
+        require_positive("contact.part_facet_m", scene.contact.part_facet_m);
+        require_positive("contact.environment_facet_m", scene.contact.environment_facet_m);
         require_nonzero_count("planner.particles", scene.particles);
         require_positive("planner.time_budget_s", scene.time_budget_s);
         require_finite_entries("start.position_m", task.start.position);

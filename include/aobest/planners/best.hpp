@@ -205,6 +205,9 @@ public:
     [[nodiscard]] const tree_type& tree() const noexcept { return tree_; }
     [[nodiscard]] const Cells& cells() const noexcept { return cells_; }
     [[nodiscard]] const Dynamics& dynamics() const noexcept { return dynamics_; }
+    [[nodiscard]] const Goal& goal() const noexcept { return goal_; }
+    [[nodiscard]] const Sampler& sampler() const noexcept { return sampler_; }
+    [[nodiscard]] const BestParams& params() const noexcept { return params_; }
     [[nodiscard]] const belief_type& start() const noexcept { return start_; }
 
 private:

@@ -1,6 +1,7 @@
 #pragma once
 // A Simbody scene from a scene file (io/scene_file.hpp): boxes only; the
-// file's friction, the compliant-contact defaults otherwise.
+// file's friction and mesh densities, the compliant-contact defaults
+// otherwise.
 
 #include "aobest/backends/simbody/simbody_engine.hpp"
 #include "aobest/io/scene_file.hpp"
@@ -20,6 +21,8 @@ namespace aobest::simbody {
     scene.dof = file.task.dof;
     scene.time_step_s = file.time_step_s;
     scene.contact.friction = file.contact.friction;
+    scene.contact.object_facet_edge_m = file.contact.part_facet_m;
+    scene.contact.environment_facet_edge_m = file.contact.environment_facet_m;
     return scene;
 }
 

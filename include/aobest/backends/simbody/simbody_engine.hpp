@@ -51,9 +51,13 @@ struct ContactParams {
     double dissipation_s_per_m = 7.0;       ///< Hunt-Crossley c: large, so that an impact does not bounce
     double friction = 0.3;                  ///< μ, static = dynamic
     double transition_velocity_mps = 5e-3;  ///< v_t: slip speed below which friction is viscous
-    /// Longest mesh edges wanted. The elastic foundation puts its springs at
-    /// the faces of either mesh lying inside the other, so the part needs fine
-    /// faces and the environment far coarser ones; the cost grows with both.
+    /// Mesh densities, by Simbody's own recipe (`PolygonalMesh::createBrickMesh`):
+    /// a box gets round(largest half-extent / this) extra vertices on its
+    /// longest edge, so its edges come out near twice this (the 50 mm peg at
+    /// 5 mm: six edges of 8.3 mm along its length). The elastic foundation puts
+    /// its springs at the faces of either mesh lying inside the other, so the
+    /// part needs fine faces and the environment far coarser ones; the cost
+    /// grows with both.
     double object_facet_edge_m = 0.005;
     double environment_facet_edge_m = 0.01;
 };
@@ -100,7 +104,7 @@ inline Pose from_simtk(const SimTK::Transform& x) {
     return {from_simtk(x.p()), Eigen::Quaterniond(q[0], q[1], q[2], q[3])};
 }
 
-/// A box's faces as a closed triangle mesh whose edges are at most about `edge`.
+/// A box's faces as a closed triangle mesh, `edge` read as in `ContactParams`.
 inline SimTK::ContactGeometry::TriangleMesh box_mesh(const Vector3& half_extents, double edge) {
     const int resolution = std::max(1, static_cast<int>(std::lround(half_extents.maxCoeff() / edge)));
     return SimTK::ContactGeometry::TriangleMesh(
