@@ -20,6 +20,11 @@ struct BeliefWithoutProjection {
     [[nodiscard]] std::size_t alive_count() const { return 1; }
 };
 
+/// A belief the planner could not make a child in.
+struct BeliefWithoutDefault : Belief {
+    explicit BeliefWithoutDefault(int) {}
+};
+
 struct Control {};
 
 struct Dynamics {
@@ -28,7 +33,6 @@ struct Dynamics {
     struct workspace_type {};
     [[nodiscard]] workspace_type make_workspace() const { return {}; }
     SegmentOutcome propagate(const Belief&, const Control&, Belief&, workspace_type&) const { return {}; }
-    [[nodiscard]] double time_step() const { return 0.001; }
     [[nodiscard]] double duration(const Control&) const { return 0.1; }
 };
 
@@ -38,7 +42,6 @@ struct DynamicsWithoutPropagate {
     using control_type = Control;
     struct workspace_type {};
     [[nodiscard]] workspace_type make_workspace() const { return {}; }
-    [[nodiscard]] double time_step() const { return 0.001; }
     [[nodiscard]] double duration(const Control&) const { return 0.1; }
 };
 
@@ -64,16 +67,12 @@ struct Cells {
     [[nodiscard]] std::size_t sample(Rng&) const { return 0; }
     void clear() {}
     void set_cost_cell_size(double) {}
-    [[nodiscard]] std::size_t node_count() const { return 0; }
-    [[nodiscard]] std::size_t cell_count() const { return 0; }
 };
 
 struct CellsWithoutCostAxis {
     void insert(std::size_t, const Belief::projection_type&, double) {}
     [[nodiscard]] std::size_t sample(Rng&) const { return 0; }
     void clear() {}
-    [[nodiscard]] std::size_t node_count() const { return 0; }
-    [[nodiscard]] std::size_t cell_count() const { return 0; }
 };
 
 struct Sample {};

@@ -55,6 +55,7 @@ static_assert(FeasiblePlanner<Best<at::Dynamics, at::Goal, at::Sampler, at::Cell
 
 // Archetypes missing one requirement.
 static_assert(!Belief<at::BeliefWithoutProjection>);
+static_assert(!Belief<at::BeliefWithoutDefault>);
 static_assert(!DynamicsBackend<at::DynamicsWithoutPropagate>);
 static_assert(!DynamicsBackend<at::DynamicsWithWrongPropagate>);
 static_assert(!ControlSampler<at::SamplerReturningWrongControl, at::Belief, at::Control>);
@@ -72,3 +73,10 @@ static_assert(!DynamicsBackend<analytic::PlanarBoxEngine>);
 static_assert(!ContactEngine<AnalyticDynamics>);
 
 }  // namespace
+
+// The planners use no more than their concepts ask: B-EST and AO-x,
+// instantiated whole over the archetypes, which have nothing else, compile.
+template class aobest::Best<aobest::archetype::Dynamics, aobest::archetype::Goal, aobest::archetype::Sampler,
+                            aobest::archetype::Cells>;
+template aobest::AnytimeResult<aobest::archetype::Plan> aobest::ao_x(aobest::archetype::PlannerOf<aobest::archetype::Plan>&,
+                                                                    aobest::Termination&, const aobest::AoxParams&);

@@ -2,8 +2,10 @@
 // Concept `Belief`: a value in belief space that a search tree can store.
 //
 // Semantic contract (not checkable by the compiler):
-//  - A belief is a plain value: copies are independent and compare bitwise
-//    equal to their original; the tree stores one per node.
+//  - A belief is a plain value (`std::semiregular`): copies are independent
+//    and compare bitwise equal to their original; the tree stores one per
+//    node, and `propagate` writes a child into a default-made one that the
+//    planner owns.
 //  - `particle_count()` is fixed over a plan; `alive_count()` never grows
 //    along a trajectory (removed particles do not come back).
 //  - `projection()` is a pure function of the value: the low-dimensional
@@ -15,7 +17,7 @@
 namespace aobest {
 
 template <class B>
-concept Belief = std::copyable<B> && requires(const B& belief) {
+concept Belief = std::semiregular<B> && requires(const B& belief) {
     typename B::projection_type;
     requires B::projection_type::RowsAtCompileTime > 0;
     { belief.particle_count() } -> std::convertible_to<std::size_t>;

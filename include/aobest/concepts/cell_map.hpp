@@ -13,12 +13,12 @@
 //    with that cell size; takes effect for nodes inserted afterwards, so
 //    callers clear and re-insert (AO-x does after each solution).
 
-#include "aobest/sampling/random.hpp"
-
 #include <concepts>
 #include <cstddef>
 
 namespace aobest {
+
+class Rng;  // sampling/random.hpp
 
 template <class M, class Point>
 concept CellMap = requires(M& map, const M& const_map, const Point& point, double cost, std::size_t node, Rng& rng) {
@@ -26,8 +26,6 @@ concept CellMap = requires(M& map, const M& const_map, const Point& point, doubl
     { const_map.sample(rng) } -> std::same_as<std::size_t>;
     { map.clear() } -> std::same_as<void>;
     { map.set_cost_cell_size(cost) } -> std::same_as<void>;
-    { const_map.node_count() } -> std::convertible_to<std::size_t>;
-    { const_map.cell_count() } -> std::convertible_to<std::size_t>;
 };
 
 /// Refinement `SpreadCellMap`: the map can also key a node by the spread of

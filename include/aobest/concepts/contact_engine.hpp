@@ -29,28 +29,15 @@
 //    environment (m), 0 when apart.
 
 #include "aobest/belief/particle_traits.hpp"
-#include "aobest/errors.hpp"
 #include "aobest/geometry/dof.hpp"
 #include "aobest/geometry/pose.hpp"
+#include "aobest/geometry/rigid_inertia.hpp"
 
 #include <concepts>
 #include <cstddef>
 #include <string>
 
 namespace aobest {
-
-struct RigidInertia {
-    double mass_kg = 1.0;
-    Vector3 principal_inertia_kgm2 = Vector3::Ones();
-
-    /// Refuses a mass or a principal inertia that is not > 0, under `field`.
-    void validate(const std::string& field) const {
-        require_positive(field + ".mass_kg", mass_kg);
-        for (int a = 0; a < 3; ++a)
-            require_positive(field + ".principal_inertia_kgm2[" + std::to_string(a) + "]",
-                             principal_inertia_kgm2[a]);
-    }
-};
 
 template <class E>
 concept ContactEngine = requires(const E& engine, typename E::world_type& world, std::size_t body, const Pose& pose,

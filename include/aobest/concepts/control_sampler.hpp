@@ -7,7 +7,6 @@
 // (e.g. to start a velocity ramp from the current set-point velocity).
 
 #include "aobest/concepts/belief.hpp"
-#include "aobest/sampling/random.hpp"
 
 #include <concepts>
 #include <optional>
@@ -15,6 +14,8 @@
 #include <vector>
 
 namespace aobest {
+
+class Rng;  // sampling/random.hpp
 
 template <class S, class B, class U>
 concept ControlSampler = Belief<B> && requires(const S& sampler, const B& belief, Rng& rng) {

@@ -14,8 +14,9 @@
 //  - The backend object is immutable and may be shared by threads; all
 //    mutable scratch (physics worlds, buffers, worker threads) lives in the
 //    workspace, one per planner. `make_workspace()` is not in the hot loop.
-//  - `time_step()` (s) is the fixed integration step; `duration(control)` (s)
-//    the length of the segment a control drives, a whole multiple of it.
+//  - `duration(control)` (s) is the length of the segment a control drives.
+//  - Controls are plain values (`std::semiregular`): the planner keeps one
+//    per tree node and fills default-made ones as it draws them.
 
 #include "aobest/concepts/belief.hpp"
 
@@ -55,10 +56,9 @@ concept DynamicsBackend = requires(const D& dynamics, const typename D::belief_t
                                    const typename D::control_type& control, typename D::belief_type& to,
                                    typename D::workspace_type& workspace) {
     requires Belief<typename D::belief_type>;
-    requires std::copyable<typename D::control_type>;
+    requires std::semiregular<typename D::control_type>;
     { dynamics.make_workspace() } -> std::same_as<typename D::workspace_type>;
     { dynamics.propagate(from, control, to, workspace) } -> std::same_as<SegmentOutcome>;
-    { dynamics.time_step() } -> std::convertible_to<double>;
     { dynamics.duration(control) } -> std::convertible_to<double>;
 };
 

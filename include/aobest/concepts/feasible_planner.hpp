@@ -13,12 +13,12 @@
 //  - Deterministic for a given seed and sequence of calls, under an
 //    iteration budget.
 
-#include "aobest/planners/termination.hpp"
-
 #include <concepts>
 #include <cstddef>
 
 namespace aobest {
+
+class Termination;  // planners/termination.hpp
 
 template <class P>
 concept FeasiblePlanner = requires(P& planner, const P& const_planner, Termination& stop, double bound) {
