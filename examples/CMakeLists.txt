@@ -21,8 +21,19 @@ endfunction()
 
 aobest_add_example(aobest-bench bench/aobest_bench.cpp)
 aobest_add_example(aobest-demo demo.cpp)
+aobest_add_example(aobest-custom-dynamics custom_dynamics.cpp)
 aobest_add_example(aobest-physics-bench bench/physics_bench.cpp)
 aobest_add_example(aobest-plan plan_scene.cpp)
+
+# Stored campaign plans rolled out again (aobest-rollout): reads the kept
+# .json.gz files through zlib.
+find_package(ZLIB)
+if(ZLIB_FOUND)
+    aobest_add_example(aobest-rollout bench/aobest_rollout.cpp)
+    target_link_libraries(aobest-rollout PRIVATE ZLIB::ZLIB)
+else()
+    message(STATUS "aobest: no aobest-rollout (needs zlib1g-dev)")
+endif()
 
 # The paper's experiments (aobest-campaign): p-values from Boost.Math, and,
 # when Open MPI is found, queries spread over the ranks of mpirun.

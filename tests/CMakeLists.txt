@@ -103,6 +103,12 @@ add_test(NAME layering.refuses_a_core_header_including_a_backend
         "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering-bad-include"
         -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/refuses_bad_include.cmake")
 
+# docs/extending.md's example: B-EST and AO-x over dynamics of one's own,
+# through the generic make_best; it exits 0 only with every hypothesis in the goal.
+aobest_add_expect_test(examples.custom_dynamics EXIT 0 MATCH "custom dynamics: plan of [0-9]+ segments"
+    MATCH_2 "hypotheses end within .0\\.1[78]"
+    COMMAND $<TARGET_FILE:aobest-custom-dynamics>)
+
 # The harness, end to end: a plan made in one engine is rolled out in the
 # other, and options that cannot go together are refused by name.
 if(TARGET aobest-bench)

@@ -408,4 +408,17 @@ private:
     std::vector<std::size_t> solution_path_;  // root to leaf of the last solution, until a prune or restart
 };
 
+/// B-EST over any models of the concepts, from `start`, seeded with `seed`:
+/// the factory for dynamics of one's own (examples/custom_dynamics.cpp).
+/// Assembly tasks have theirs, `make_best(dynamics, task, start, seed)`
+/// (models/assembly_planner.hpp).
+template <DynamicsBackend Dynamics, GoalRegion<typename Dynamics::belief_type> Goal,
+          ControlSampler<typename Dynamics::belief_type, typename Dynamics::control_type> Sampler,
+          CellMap<typename Dynamics::belief_type::projection_type> Cells>
+[[nodiscard]] Best<Dynamics, Goal, Sampler, Cells> make_best(Dynamics dynamics, Goal goal, Sampler sampler, Cells cells,
+                                                             typename Dynamics::belief_type start,
+                                                             const BestParams& params, std::uint64_t seed) {
+    return {std::move(dynamics), std::move(goal), std::move(sampler), std::move(cells), std::move(start), params, seed};
+}
+
 }  // namespace aobest
