@@ -54,14 +54,21 @@ struct LeverFlags {
     }
 };
 
-[[nodiscard]] inline LeverFlags parse_lever_flags(const Arguments& args) {
-    LeverFlags flags;
+/// The `--set MEMBER=JSON` flags, in order, as (dotted path, JSON text).
+[[nodiscard]] inline std::vector<std::pair<std::string, std::string>> parse_set_flags(const Arguments& args) {
+    std::vector<std::pair<std::string, std::string>> overrides;
     for (const std::string& assignment : args.all("--set")) {
         const auto equals = assignment.find('=');
         if (equals == std::string::npos || equals == 0)
             throw UsageError("--set: value '" + assignment + "' is not MEMBER=JSON (e.g. planner.goal_bias=0.3)");
-        flags.overrides.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
+        overrides.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
     }
+    return overrides;
+}
+
+[[nodiscard]] inline LeverFlags parse_lever_flags(const Arguments& args) {
+    LeverFlags flags;
+    flags.overrides = parse_set_flags(args);
     flags.held_out = args.count("--held-out", 0);
     flags.held_out_min_success = args.positive("--held-out-min", 0.96);
     if (!(flags.held_out_min_success <= 1.0))

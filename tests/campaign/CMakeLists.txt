@@ -45,6 +45,18 @@ aobest_add_expect_test(campaign.refuses_unknown_campaign EXIT nonzero
     MATCH "campaign 'fig9' is not one of fig4, fig5, fig6, table1, fig2"
     COMMAND $<TARGET_FILE:aobest-campaign> fig9 --quick)
 
+# Stored plans rolled out again: the file's own evaluation gives its counts.
+if(TARGET aobest-rollout)
+    aobest_add_expect_test(campaign.rollout_reproduces_stored EXIT 0
+        MATCH "as stored: every plan gives the stored counts"
+        COMMAND $<TARGET_FILE:aobest-rollout> "${results}/table1.json" --line rail-3d/est --evaluation simbody-5)
+    aobest_add_expect_test(campaign.rollout_refuses_an_unknown_line EXIT nonzero
+        MATCH "--line: value 'peg-9d/est' is not a line of"
+        COMMAND $<TARGET_FILE:aobest-rollout> "${results}/table1.json" --line peg-9d/est)
+    set_tests_properties(campaign.rollout_reproduces_stored campaign.rollout_refuses_an_unknown_line PROPERTIES
+        FIXTURES_REQUIRED campaign_results)
+endif()
+
 # The plots need Debian's python3 with python3-matplotlib.
 find_program(AOBEST_PLOT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(AOBEST_PLOT_PYTHON)
