@@ -6,9 +6,10 @@
 //    overhead: impedance, cost, tree, cell map, threads);
 //  - B-EST's speed-up on two threads, against a trivially parallel loop in
 //    the same run, and the physics time that abandoning lost segments saves.
-// Each figure is the median of --repeats runs, on one thread.
+// Each figure is the median of --repeats runs, on one thread. With --memory,
+// only the heap a B-EST tree takes per node (N = 10).
 //
-//   aobest-physics-bench [--seconds 3] [--repeats 3]
+//   aobest-physics-bench [--seconds 3] [--repeats 3] [--memory]
 
 #include "cli.hpp"
 #include "query.hpp"
@@ -23,8 +24,11 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <malloc.h>  // mallinfo2: heap in use (glibc)
 
 namespace {
 
@@ -188,21 +192,60 @@ void abandon_saving(const char* backend, const Engine& engine, AssemblyTask task
                 total[1], same_costs(costs[0], costs[1]) ? "yes" : "NO");
 }
 
+// Heap bytes per tree node of B-EST with N = 10, one tree (no restarts):
+// what the heap grew by from `iterations` / 2 to `iterations` expansions
+// over the nodes gained (beliefs, cells and the tree's vector, whose
+// capacity doubles; not the workspace's physics worlds, made once), from
+// glibc's allocator statistics (arena and mmapped blocks); and what a node
+// and its belief's particles take themselves.
+template <class Engine>
+void memory_per_node(const char* backend, const Engine& engine, const AssemblyTask& task, std::size_t iterations) {
+    const auto heap_in_use = [] {
+        const struct mallinfo2 m = mallinfo2();
+        return static_cast<double>(m.uordblks + m.hblkhd);
+    };
+    const auto dyn = make_planning_dynamics(engine, task);
+    auto planner = make_best(dyn, task, task.start_belief(10, 5), 5);
+    struct Sample {
+        double heap, nodes, capacity;
+    };
+    const auto grow_to = [&](std::size_t expansions) {
+        Termination stop = Termination::after_iterations(expansions);
+        while (!stop.reached(planner.iterations())) (void)planner.plan(stop);
+        return Sample{heap_in_use(), static_cast<double>(planner.tree().size()),
+                      static_cast<double>(planner.tree().nodes().capacity())};
+    };
+    const Sample half = grow_to(iterations / 2);
+    const Sample end = grow_to(iterations);
+    using Node = typename std::remove_cvref_t<decltype(planner.tree())>::Node;
+    std::printf("%-9s B-EST N = 10, nodes %.0f -> %.0f (tree capacity %.0f -> %.0f): %.0f bytes of heap per node; a "
+                "node is %zu bytes, its particles %zu\n",
+                backend, half.nodes, end.nodes, half.capacity, end.capacity,
+                (end.heap - half.heap) / (end.nodes - half.nodes), sizeof(Node), 10 * sizeof(Particle));
+}
+
 void print(const char* backend, const char* scene, std::size_t n, const Figures& f) {
     std::printf("%-9s %-8s %3zu %14.3g %14.3g %12.1f %9.1f %%\n", backend, scene, n, f.free_steps, f.contact_steps,
                 f.expansions, 100.0 * f.overhead);
 }
 
 int run(int argc, char** argv) {
-    const Arguments args(argc, argv, {"--seconds", "--repeats"}, {});
+    const Arguments args(argc, argv, {"--seconds", "--repeats"}, {"--memory"});
     const double seconds = args.positive("--seconds", 3.0);
     const std::size_t repeats = args.count("--repeats", 3, 1);
+    const analytic::ToyPeg toy = analytic::toy_peg();
+    [[maybe_unused]] const SceneFile peg = load_scene_file(shipped_scene("peg-3d"));
+    if (args.has("--memory")) {  // only the heap per tree node
+        memory_per_node("analytic", analytic::PlanarBoxEngine(toy.scene), toy.task, 6000);
+#ifdef AOBEST_BENCH_WITH_BULLET
+        memory_per_node("bullet", bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 4000);
+#endif
+        return 0;
+    }
     std::printf("%-9s %-8s %3s %14s %14s %12s %11s\n", "backend", "scene", "N", "free steps/s", "contact st/s",
                 "expansions/s", "overhead");
-    const analytic::ToyPeg toy = analytic::toy_peg();
     for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
         print("analytic", "toy-peg", n, measure(analytic::PlanarBoxEngine(toy.scene), toy.task, n, seconds, repeats));
-    [[maybe_unused]] const SceneFile peg = load_scene_file(shipped_scene("peg-3d"));
     [[maybe_unused]] Figures bullet_at[2], simbody_at[2];
 #ifdef AOBEST_BENCH_WITH_BULLET
     for (const std::size_t n : {std::size_t{1}, std::size_t{10}}) {
