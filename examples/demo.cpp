@@ -50,6 +50,7 @@ int run(int argc, char** argv) {
     const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1);
     const double rate = args.positive("--rate", 200.0);
     const std::string prefix = args.text("--out", scene + "-demo");
+    require_writable_prefix(prefix);
 
     const auto runner = find_scene(scene, backend, on_threads(threads));
     if (!runner) throw UsageError("--scene/--backend: '" + scene + "' on '" + backend + "' is not in this build");

@@ -44,6 +44,7 @@ int run(int argc, char** argv) {
     const std::uint64_t seed = args.count("--seed", 1);
     const double rate = args.positive("--rate", 200.0);
     const std::string prefix = args.text("--out", runner->scene + "-plan");
+    require_writable_prefix(prefix);
 
     const TerminalProgress progress;
     const QueryRecord record = runner->run(options, seed, progress.line(planner + " " + runner->scene, 0, 1, 0));

@@ -103,6 +103,19 @@ add_test(NAME layering.refuses_a_core_header_including_a_backend
         "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering-bad-include"
         -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/refuses_bad_include.cmake")
 
+# Output paths are checked before any planning (a 60 s budget would show).
+if(TARGET aobest-bench)
+    aobest_add_expect_test(harness.refuses_an_unwritable_json_before_planning EXIT nonzero
+        MATCH "--json: cannot write '/nonexistent-aobest-dir/q.json'"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --time 60 --json /nonexistent-aobest-dir/q.json)
+    aobest_add_expect_test(harness.plan_refuses_an_unwritable_out_before_planning EXIT nonzero
+        MATCH "--out: cannot write '/nonexistent-aobest-dir/p.csv'"
+        COMMAND $<TARGET_FILE:aobest-plan> "${PROJECT_SOURCE_DIR}/examples/scenes/toy-peg.json" --time 60
+            --out /nonexistent-aobest-dir/p)
+    set_tests_properties(harness.refuses_an_unwritable_json_before_planning
+        harness.plan_refuses_an_unwritable_out_before_planning PROPERTIES TIMEOUT 20)
+endif()
+
 # docs/extending.md's example: B-EST and AO-x over dynamics of one's own,
 # through the generic make_best; it exits 0 only with every hypothesis in the goal.
 aobest_add_expect_test(examples.custom_dynamics EXIT 0 MATCH "custom dynamics: plan of [0-9]+ segments"
@@ -152,7 +165,7 @@ endif()
 # every figure drawn from what they write).
 find_package(Boost 1.74 CONFIG)
 if(Boost_FOUND)
-    aobest_add_test_executable(aobest-bench-tests bench/statistics.cpp)
+    aobest_add_test_executable(aobest-bench-tests bench/statistics.cpp bench/output_file.cpp)
     target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
     target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/bench")
 endif()

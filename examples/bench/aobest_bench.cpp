@@ -11,12 +11,12 @@
 
 #include "cli.hpp"
 #include "lever_flags.hpp"
+#include "output_file.hpp"
 #include "record_json.hpp"
 #include "scenes.hpp"
 #include "terminal_progress.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 namespace {
@@ -79,9 +79,8 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
                 const std::string& eval_backend, const QueryOptions& options,
                 std::uint64_t seed, std::size_t threads, const std::vector<QueryRecord>& records,
                 const Summary& summary, const std::vector<double>& checkpoints) {
-    std::ofstream file(path);
-    if (!file) throw UsageError("--json: cannot write '" + path + "'");
-    JsonWriter json(file);
+    OutputFile file(path, "--json");
+    JsonWriter json(file.stream());
     json.begin_object();
     json.field("scene", runner.scene).field("backend", runner.backend).field("eval_backend", eval_backend);
     json.field("planner", to_string(options.planner)).field("config", options.algorithm1 ? "paper" : "default");
@@ -127,6 +126,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
     json.end_object();
     json.end_object();
     json.end_object();
+    file.commit();
 }
 
 int run(int argc, char** argv) {
@@ -144,6 +144,7 @@ int run(int argc, char** argv) {
         for (const auto& e : scene_registry()) std::cout << e.scene << " (backend " << e.backend << ")\n";
         return 0;
     }
+    if (args.has("--json")) require_writable(args.text("--json", ""), "--json");
     QueryOptions options;
     options.planner = parse_planner(args.text("--planner", "best"));
     options.particles = args.count("--particles", 10, 1);

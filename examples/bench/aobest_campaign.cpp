@@ -14,12 +14,12 @@
 
 #include "campaign.hpp"
 #include "cli.hpp"
+#include "output_file.hpp"
 #include "record_json.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -209,9 +209,8 @@ std::vector<PlannerTest> planner_tests(const CampaignSpec& c, const CampaignResu
 
 void write_campaign_json(const std::string& path, const CampaignSpec& c, const Scale& scale, const Cluster& cluster,
                          std::size_t workers, const CampaignResults& results) {
-    std::ofstream file(path);
-    if (!file) throw UsageError("--out: cannot write '" + path + "'");
-    JsonWriter json(file);
+    OutputFile file(path, "--out");
+    JsonWriter json(file.stream());
     json.begin_object();
     json.field("campaign", c.name).field("quick", scale.quick).field("backend", c.backend);
     json.field("time_budget_s", c.time_s).field("iterations", c.iterations);
@@ -302,6 +301,7 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
         json.end_array();
     }
     json.end_object();
+    file.commit();
 }
 
 void print_summary(const CampaignSpec& c, const CampaignResults& results) {
@@ -345,9 +345,8 @@ void write_trajectory(const std::string& path, double time_s, std::size_t iterat
                 record.solved ? "solved" : "not solved", record.iterations, record.cost, record.controls.size());
     if (!record.solved) throw UsageError("fig2: no plan within the budget; give more --time");
     const auto beliefs = runner->knots(record.controls, options.particles, query_seed, false);
-    std::ofstream file(path);
-    if (!file) throw UsageError("--out: cannot write '" + path + "'");
-    JsonWriter json(file);
+    OutputFile file(path, "--out");
+    JsonWriter json(file.stream());
     json.begin_object();
     json.field("campaign", "trajectory").field("scene", "peg-3d").field("planner", "ao-best");
     json.field("particles", options.particles).field("cost", record.cost);
@@ -365,6 +364,7 @@ void write_trajectory(const std::string& path, double time_s, std::size_t iterat
     }
     json.end_array();
     json.end_object();
+    file.commit();
     std::printf("wrote %s\n", path.c_str());
 }
 
@@ -387,6 +387,7 @@ int run(int argc, char** argv, const Cluster& cluster) {
     scale.queries = args.count("--queries", 0);
     scale.max_queries = args.count("--max-queries", 0);
     const std::string out = args.text("--out", which + ".json");
+    if (cluster.root()) require_writable(out, "--out");
     CampaignSpec campaign;
     if (which == "fig4" || which == "fig5") {
         campaign = convergence_campaign(scale);

@@ -4,11 +4,11 @@
 // the demo).
 
 #include "cli.hpp"
+#include "output_file.hpp"
 #include "query.hpp"
 
 #include <aobest/io/trajectory_export.hpp>
 
-#include <fstream>
 #include <string>
 
 namespace aobest::bench {
@@ -17,6 +17,11 @@ struct TrajectoryOutput {
     std::string prefix;
     std::size_t samples = 0;
 };
+
+/// Refuses, before planning, a PREFIX whose .csv or .json could not be written.
+inline void require_writable_prefix(const std::string& prefix) {
+    for (const char* extension : {".csv", ".json"}) require_writable(prefix + extension, "--out");
+}
 
 inline TrajectoryOutput write_plan_trajectory(const std::string& prefix, const Pose& start, double time_step_s,
                                               double rate_hz, const QueryRecord& record, TrajectoryMetadata metadata) {
@@ -28,9 +33,9 @@ inline TrajectoryOutput write_plan_trajectory(const std::string& prefix, const P
                                      {"rollout_success", detail::describe(record.eval_success)}});
     for (const auto& [extension, write] :
          {std::pair{".csv", &write_trajectory_csv}, std::pair{".json", &write_trajectory_json}}) {
-        std::ofstream out(prefix + extension);
-        if (!out) throw UsageError("--out: cannot write '" + prefix + extension + "'");
-        write(out, samples, metadata);
+        OutputFile out(prefix + extension, "--out");
+        write(out.stream(), samples, metadata);
+        out.commit();
     }
     return {prefix, samples.size()};
 }

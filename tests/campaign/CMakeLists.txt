@@ -41,6 +41,11 @@ aobest_add_expect_test(campaign.refuses_levers_without_their_lines EXIT nonzero
     MATCH "--held-out: checks B-EST lines, and campaign fig4 has none"
     COMMAND $<TARGET_FILE:aobest-campaign> fig4 --quick --held-out 10)
 
+aobest_add_expect_test(campaign.refuses_an_unwritable_out_before_planning EXIT nonzero
+    MATCH "--out: cannot write '/nonexistent-aobest-dir/fig6.json'"
+    COMMAND $<TARGET_FILE:aobest-campaign> fig6 --quick --out /nonexistent-aobest-dir/fig6.json)
+set_tests_properties(campaign.refuses_an_unwritable_out_before_planning PROPERTIES TIMEOUT 20)
+
 aobest_add_expect_test(campaign.refuses_unknown_campaign EXIT nonzero
     MATCH "campaign 'fig9' is not one of fig4, fig5, fig6, table1, fig2"
     COMMAND $<TARGET_FILE:aobest-campaign> fig9 --quick)
