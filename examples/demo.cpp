@@ -47,7 +47,7 @@ int run(int argc, char** argv) {
     const double time_s = args.positive("--time", 20.0);
     const std::size_t rollouts = args.count("--rollouts", 200, 1);
     const std::uint64_t seed = args.count("--seed", 1);
-    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1);
+    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1, max_threads);
     const double rate = args.positive("--rate", 200.0);
     const std::string prefix = args.text("--out", scene + "-demo");
     require_writable_prefix(prefix);

@@ -29,7 +29,7 @@ int run(int argc, char** argv) {
                          {});
     const SceneFile file = load_scene_file(path);
     const std::string backend = args.text("--backend", file.task.dof == DofProjection::planar3 ? "analytic" : "bullet");
-    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1);
+    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1, max_threads);
     const auto runner = scene_file_runner(path, backend, on_threads(threads));
     if (!runner) throw UsageError("--backend: value '" + backend + "' is not a backend of this build");
 

@@ -112,6 +112,9 @@ if(TARGET aobest-bench)
         MATCH "--out: cannot write '/nonexistent-aobest-dir/p.csv'"
         COMMAND $<TARGET_FILE:aobest-plan> "${PROJECT_SOURCE_DIR}/examples/scenes/toy-peg.json" --time 60
             --out /nonexistent-aobest-dir/p)
+    aobest_add_expect_test(harness.refuses_more_threads_than_a_pool_may_have EXIT nonzero
+        MATCH "--threads: value '100000' must be at most 256"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --threads 100000)
     set_tests_properties(harness.refuses_an_unwritable_json_before_planning
         harness.plan_refuses_an_unwritable_out_before_planning PROPERTIES TIMEOUT 20)
 endif()

@@ -164,7 +164,7 @@ int run(int argc, char** argv) {
         throw UsageError("--shortcut: shortcuts AO-B-EST's solutions between rounds; needs --planner ao-best");
     const std::size_t queries = args.count("--queries", 10, 1);
     const std::uint64_t seed = args.count("--seed", 1);
-    const std::size_t threads = args.count("--threads", 1, 1);
+    const std::size_t threads = args.count("--threads", 1, 1, aobest::max_threads);
     options.batch_size = args.count("--batch", 1, 1);
     const std::string config = args.text("--config", "default");
     if (config != "default" && config != "paper")

@@ -423,7 +423,7 @@ int run(int argc, char** argv, const Cluster& cluster) {
         throw UsageError("--held-out: checks B-EST lines, and campaign " + which + " has none");
     if (campaign.levers.shortcut_trials > 0 && !has_lines_of(PlannerKind::ao_best))
         throw UsageError("--shortcut: shortcuts AO-B-EST lines, and campaign " + which + " has none");
-    const std::size_t workers = args.count("--workers", cluster.local_workers(), 1);
+    const std::size_t workers = args.count("--workers", cluster.local_workers(), 1, aobest::max_threads);
     // Checked in the registry: no engine is built before the workers build theirs.
     for (const auto& group : campaign.groups) {
         if (registered(group.scene, campaign.backend) == nullptr)

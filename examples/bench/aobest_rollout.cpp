@@ -111,7 +111,7 @@ int run(int argc, char** argv) {
     if (!args.has("--line")) throw UsageError("--line: missing (e.g. --line peg-5d/ao-best)");
     const std::string line = args.text("--line", "");
     const std::vector<std::pair<std::string, std::string>> extra = parse_set_flags(args);
-    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1);
+    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1, max_threads);
 
     const json::Value doc = json::parse(read_text(path), path);
     const json::Array& groups = array(doc, "groups", "the file");

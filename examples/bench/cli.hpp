@@ -51,7 +51,8 @@ public:
         return it == values_.end() ? fallback : it->second;
     }
 
-    [[nodiscard]] std::uint64_t count(const std::string& flag, std::uint64_t fallback, std::uint64_t min = 0) const {
+    [[nodiscard]] std::uint64_t count(const std::string& flag, std::uint64_t fallback, std::uint64_t min = 0,
+                                      std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) const {
         const auto it = values_.find(flag);
         if (it == values_.end()) return fallback;
         std::uint64_t v = 0;
@@ -60,6 +61,7 @@ public:
         if (ec != std::errc{} || end != s.data() + s.size())
             throw UsageError(flag + ": value '" + s + "' is not a whole number");
         if (v < min) throw UsageError(flag + ": value '" + s + "' must be at least " + std::to_string(min));
+        if (v > max) throw UsageError(flag + ": value '" + s + "' must be at most " + std::to_string(max));
         return v;
     }
 

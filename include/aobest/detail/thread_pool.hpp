@@ -5,11 +5,16 @@
 // task's result must depend on its index only (this is what keeps parallel
 // propagation deterministic).
 
+#include "aobest/detail/thread_limit.hpp"
+#include "aobest/errors.hpp"
+
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -18,23 +23,25 @@ namespace aobest::detail {
 class ThreadPool {
 public:
     /// `threads` counts the caller: 1 runs everything on the calling thread.
+    /// Refuses more than `max_threads`, and a count the system cannot start
+    /// (after stopping the threads it did start).
     explicit ThreadPool(std::size_t threads) {
-        const std::size_t extra = threads > 1 ? threads - 1 : 0;
+        require_thread_count("threads", threads);
+        const std::size_t extra = threads - 1;
         workers_.reserve(extra);
-        for (std::size_t i = 0; i < extra; ++i) workers_.emplace_back([this] { work(); });
+        try {
+            for (std::size_t i = 0; i < extra; ++i) workers_.emplace_back([this] { work(); });
+        } catch (const std::system_error& e) {
+            stop();
+            refuse("threads", std::to_string(threads),
+                   "could not be started (" + std::to_string(workers_.size() + 1) + " were): " + e.what());
+        }
     }
 
     ThreadPool(const ThreadPool&) = delete;
     ThreadPool& operator=(const ThreadPool&) = delete;
 
-    ~ThreadPool() {
-        {
-            const std::lock_guard lock(mutex_);
-            stopping_ = true;
-        }
-        wake_.notify_all();
-        for (auto& w : workers_) w.join();
-    }
+    ~ThreadPool() { stop(); }
 
     [[nodiscard]] std::size_t size() const noexcept { return workers_.size() + 1; }
 
@@ -94,6 +101,15 @@ private:
             }
             drain();
         }
+    }
+
+    void stop() {
+        {
+            const std::lock_guard lock(mutex_);
+            stopping_ = true;
+        }
+        wake_.notify_all();
+        for (auto& w : workers_) w.join();
     }
 
     std::vector<std::thread> workers_;

@@ -53,7 +53,7 @@ struct AssemblyParams {
         impedance.validate();
         limits.validate();
         bounds.validate();
-        require_nonzero_count("threads", threads);
+        require_thread_count("threads", threads);
     }
 };
 

@@ -3,6 +3,7 @@
 // file fills without pulling in the planner; and `algorithm1`, the set-up of
 // the paper's Algorithm 1 as written.
 
+#include "aobest/detail/thread_limit.hpp"
 #include "aobest/errors.hpp"
 
 #include <cstddef>
@@ -62,7 +63,7 @@ struct BestParams {
             detail::refuse("planner.directed_share", detail::describe(directed_share),
                            "must be < 1: the cells keep the tree complete");
         require_nonzero_count("planner.batch_size", batch_size);
-        require_nonzero_count("planner.threads", threads);
+        require_thread_count("planner.threads", threads);
         require_positive("planner.max_plan_duration_s", max_plan_duration_s);
         require_positive("planner.cost_cells", cost_cells);
     }

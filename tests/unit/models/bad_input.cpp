@@ -102,3 +102,13 @@ TEST_CASE("zero time budget") {
     refused([] { (void)Termination(not_a_number); }, "time_budget_s", "nan");
     refused([] { (void)Termination::after_iterations(0); }, "max_iterations", "0");
 }
+
+TEST_CASE("more threads than a pool may have, in the planner, the dynamics and the pool itself") {
+    BestParams params;
+    params.threads = 100000;
+    refused([&] { params.validate(); }, "planner.threads", "100000");
+    AssemblyParams assembly;
+    assembly.threads = 100000;
+    refused([&] { assembly.validate(); }, "threads", "100000");
+    refused([] { detail::ThreadPool pool(max_threads + 1); }, "threads", "257");
+}
