@@ -442,8 +442,8 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
             detail::refuse("planner.time_step_s", detail::describe(scene.plan_time_step_s),
                            "must be a whole multiple of time_step_s = " + detail::describe(scene.time_step_s) +
                                ", so that plans can be executed at it");
-        task.sampler.validate(scene.time_step_s);
-        task.sampler.validate(scene.plan_time_step_s);
+        task.sampler.validate(scene.time_step_s, "time_step_s");
+        task.sampler.validate(scene.plan_time_step_s, "planner.time_step_s");
         task.planner.validate();
         task.margins.validate();
         require_positive("planner.time_rate_W", task.time_rate_W);

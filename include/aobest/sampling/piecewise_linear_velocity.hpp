@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace aobest {
@@ -49,7 +50,13 @@ struct PiecewiseLinearVelocityParams {
     double steer_rotation_length_m = 0.05;  ///< steering distance: metres per radian, >= 0
     DofProjection dof = DofProjection::planar3;
 
-    void validate(double time_step_s) const {
+    /// Most physics steps one segment may take: a segment's set points are
+    /// ramped into memory, so a mistyped step (1e-9 s) is refused by name
+    /// instead of exhausting it.
+    static constexpr double max_steps_per_segment = 1e6;
+
+    /// `step_field` names the time step in errors about it.
+    void validate(double time_step_s, const std::string& step_field = "time_step_s") const {
         require_positive("sampler.max_linear_speed_mps", max_linear_speed_mps);
         require_positive("sampler.max_angular_speed_radps", max_angular_speed_radps);
         require_positive("sampler.min_duration_s", min_duration_s);
@@ -66,6 +73,11 @@ struct PiecewiseLinearVelocityParams {
         require_positive("sampler.stop_duration_s", stop_duration_s);
         require_non_negative("sampler.settle_duration_s", settle_duration_s);
         require_non_negative("sampler.steer_rotation_length_m", steer_rotation_length_m);
+        const double longest = std::max({max_duration_s, stop_duration_s, settle_duration_s});
+        if (!(longest / time_step_s <= max_steps_per_segment))
+            detail::refuse(step_field, detail::describe(time_step_s),
+                           "makes a segment of " + detail::describe(longest) + " s take more than " +
+                               detail::describe(max_steps_per_segment) + " steps");
     }
 };
 

@@ -235,3 +235,13 @@ TEST_CASE("planner.time_rate_W reaches the cost of the dynamics made from the ta
     const SegmentOutcome o = dynamics.propagate(file.task.start_belief(2, 1), hold(0.1), next, ws);
     CHECK(o.cost == doctest::Approx(0.05));
 }
+
+TEST_CASE("a time step that would make a segment take more than a million steps is refused by its field") {
+    std::string text = minimal;
+    text.insert(1, "\n  \"time_step_s\": 1e-9,");
+    const std::string message = refusal(text);
+    CAPTURE(message);
+    CHECK(message.find("time_step_s: value 1e-09 makes a segment of") != std::string::npos);
+    CHECK(message.find("take more than 1e+06 steps") != std::string::npos);
+    CHECK(message.find("bad.json:2") != std::string::npos);
+}
