@@ -137,10 +137,13 @@ int run(int argc, char** argv) {
         if (e == evaluations.size()) throw UsageError("--evaluation: value '" + wanted + "' is not an evaluation of " + line);
     }
     if (evaluations.empty() || !evaluations[e].is_string()) throw UsageError("campaign file: " + line + " has no evaluation");
+    // Named as EvaluationSpec::name() writes it: BACKEND-ROLLOUTS.
     const std::string stored_name = std::get<std::string>(evaluations[e].data);
     const auto dash = stored_name.rfind('-');
-    const std::string backend = args.text("--backend", stored_name.substr(0, dash));
-    const std::size_t rollouts = args.count("--rollouts", std::stoul(stored_name.substr(dash + 1)), 1);
+    const std::string stored_backend = stored_name.substr(0, dash);
+    const std::size_t stored_rollouts = std::stoul(stored_name.substr(dash + 1));
+    const std::string backend = args.text("--backend", stored_backend);
+    const std::size_t rollouts = args.count("--rollouts", stored_rollouts, 1);
 
     // The scene as the campaign rolled its plans out (campaign.hpp's
     // RunnerCache), then the user's changes.
@@ -148,15 +151,13 @@ int run(int argc, char** argv) {
     if (!baseline)
         for (const json::Value& assignment : array(member(doc, "levers", "the file"), "set", "levers")) {
             if (!assignment.is_string()) throw UsageError("campaign file: levers.set holds a value that is not a string");
-            const std::string s = std::get<std::string>(assignment.data);
-            settings.overrides.emplace_back(s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
+            settings.overrides.push_back(parse_assignment(std::get<std::string>(assignment.data)));
         }
     settings.overrides.insert(settings.overrides.end(), extra.begin(), extra.end());
     settings.without_contact_spread = backend != text(doc, "backend", "the file");
     const auto runner = find_scene(scene, backend, settings);
     if (!runner) throw UsageError("--backend: no scene '" + scene + "' on backend '" + backend + "' in this build");
-    const bool as_stored = backend == stored_name.substr(0, dash) && rollouts == std::stoul(stored_name.substr(dash + 1)) &&
-                           extra.empty();
+    const bool as_stored = backend == stored_backend && rollouts == stored_rollouts && extra.empty();
 
     const double file_seed = number(doc, "seed", "the file");
     if (!(file_seed >= 0.0 && file_seed <= 9007199254740992.0 && file_seed == std::floor(file_seed)))
@@ -169,17 +170,18 @@ int run(int argc, char** argv) {
         const std::string where = line + " query " + std::to_string(q);
         const json::Value* selected = queries[q].find("selected");
         if (!(selected != nullptr && selected->is_bool() && std::get<bool>(selected->data))) continue;
-        const std::uint64_t seed = Rng::derive_seed(Rng::derive_seed(base_seed, g), q);
         const EvaluationResult r = runner->evaluate(controls_of(queries[q], where), rollouts,
-                                                    Rng::derive_seed(seed, 0xE7A1 + e), EvaluationSemantics::both);
+                                                    evaluation_seed(query_seed(base_seed, g, q), e),
+                                                    EvaluationSemantics::both);
         const auto stored = [&](const char* key) {
             return std::lround(std::get<double>(array(queries[q], key, where).at(e).data));
         };
+        const long stored_strict = stored("successes"), stored_executed = stored("successes_as_executed");
         std::printf("query %2zu: %3zu/%zu strict, %3zu/%zu as executed   (stored %s: %ld strict, %ld as executed)\n", q,
-                    r.successes, r.rollouts, r.successes_as_executed, r.rollouts, stored_name.c_str(),
-                    stored("successes"), stored("successes_as_executed"));
-        agree += static_cast<long>(r.successes) == stored("successes") &&
-                 static_cast<long>(r.successes_as_executed) == stored("successes_as_executed");
+                    r.successes, r.rollouts, r.successes_as_executed, r.rollouts, stored_name.c_str(), stored_strict,
+                    stored_executed);
+        agree += static_cast<long>(r.successes) == stored_strict &&
+                 static_cast<long>(r.successes_as_executed) == stored_executed;
         ++plans;
         total += r.rollouts;
         strict += r.successes;

@@ -117,7 +117,7 @@ struct QueryResult {
 using CampaignResults = std::vector<std::vector<QueryResult>>;
 
 [[nodiscard]] inline std::uint64_t query_seed(const CampaignSpec& c, std::size_t group, std::size_t query) {
-    return Rng::derive_seed(Rng::derive_seed(c.seed, group), query);
+    return query_seed(c.seed, group, query);
 }
 
 /// A unit of work: plan query `query` of `group`, or roll its plan out for
@@ -292,7 +292,7 @@ private:
     const EvaluationResult r =
         runners(group.scene, spec.backend, with_levers(group))
             .evaluate(results[task.group][task.query].record.controls, spec.rollouts,
-                      Rng::derive_seed(seed, 0xE7A1 + task.evaluation), EvaluationSemantics::both);
+                      evaluation_seed(seed, task.evaluation), EvaluationSemantics::both);
     return pack(r);
 }
 

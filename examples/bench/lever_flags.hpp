@@ -54,15 +54,19 @@ struct LeverFlags {
     }
 };
 
-/// The `--set MEMBER=JSON` flags, in order, as (dotted path, JSON text).
+/// One `--set` value, MEMBER=JSON, as (dotted path, JSON text); also how a
+/// campaign file stores its `levers.set`.
+[[nodiscard]] inline std::pair<std::string, std::string> parse_assignment(const std::string& assignment) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0)
+        throw UsageError("--set: value '" + assignment + "' is not MEMBER=JSON (e.g. planner.goal_bias=0.3)");
+    return {assignment.substr(0, equals), assignment.substr(equals + 1)};
+}
+
+/// The `--set MEMBER=JSON` flags, in order.
 [[nodiscard]] inline std::vector<std::pair<std::string, std::string>> parse_set_flags(const Arguments& args) {
     std::vector<std::pair<std::string, std::string>> overrides;
-    for (const std::string& assignment : args.all("--set")) {
-        const auto equals = assignment.find('=');
-        if (equals == std::string::npos || equals == 0)
-            throw UsageError("--set: value '" + assignment + "' is not MEMBER=JSON (e.g. planner.goal_bias=0.3)");
-        overrides.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
-    }
+    for (const std::string& assignment : args.all("--set")) overrides.push_back(parse_assignment(assignment));
     return overrides;
 }
 

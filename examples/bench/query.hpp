@@ -16,6 +16,17 @@
 
 namespace aobest::bench {
 
+/// The seeds the tools derive, in one place, so that a stored evaluation
+/// can be replayed exactly (aobest-rollout): query `query` of line `group`
+/// of a campaign seeded `seed`, and the grasps of a query's evaluation
+/// `evaluation` (0: a query's own rollouts).
+[[nodiscard]] inline std::uint64_t query_seed(std::uint64_t seed, std::size_t group, std::size_t query) {
+    return Rng::derive_seed(Rng::derive_seed(seed, group), query);
+}
+[[nodiscard]] inline std::uint64_t evaluation_seed(std::uint64_t query_seed, std::size_t evaluation = 0) {
+    return Rng::derive_seed(query_seed, 0xE7A1 + evaluation);
+}
+
 enum class PlannerKind { est, best, ao_best };
 
 [[nodiscard]] inline std::string to_string(PlannerKind kind) {
@@ -163,7 +174,7 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     record.plan_duration_s = plan.duration_s();
     record.controls = plan.controls;
     if (options.rollouts > 0) {
-        const std::uint64_t eval_seed = Rng::derive_seed(seed, 0xE7A1);
+        const std::uint64_t eval_seed = evaluation_seed(seed);
         EvaluationResult evaluation =
             options.evaluate_with
                 ? options.evaluate_with(plan.controls, options.rollouts, eval_seed, options.semantics)
