@@ -5,7 +5,8 @@
 // per-value lines). RFC 8259 syntax, all of it: \u escapes (surrogate pairs
 // included) become UTF-8, and strings must be valid UTF-8 without raw
 // control characters. Numbers are doubles; one beyond a double's range is
-// refused. Limits that keep a hostile file from taking the process down:
+// refused, one too close to zero to be a double reads as zero (as strtod
+// reads it). Limits that keep a hostile file from taking the process down:
 // nesting at most `max_depth` levels, files at most `max_file_bytes`, and
 // only regular files are read (a FIFO or a device would block or never end).
 
@@ -16,6 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -41,13 +43,86 @@ private:
     std::size_t line_;
 };
 
+/// The length of the well-formed UTF-8 sequence at `s[i]` (no overlong
+/// form, no surrogate, nothing past U+10FFFF), or 0 if there is none.
+[[nodiscard]] inline std::size_t utf8_length(std::string_view s, std::size_t i) {
+    const auto at = [&](std::size_t k) { return i + k < s.size() ? static_cast<unsigned char>(s[i + k]) : 0U; };
+    const unsigned lead = at(0);
+    const std::size_t length = i >= s.size() ? 0
+                               : lead < 0x80  ? 1
+                               : lead < 0xC2  ? 0  // a continuation byte, or an overlong 2-byte form
+                               : lead < 0xE0  ? 2
+                               : lead < 0xF0  ? 3
+                               : lead < 0xF5  ? 4
+                                              : 0;
+    if (length <= 1) return length;
+    std::uint32_t cp = lead & (0x7FU >> length);
+    for (std::size_t k = 1; k < length; ++k) {
+        if ((at(k) & 0xC0U) != 0x80U) return 0;
+        cp = (cp << 6U) | (at(k) & 0x3FU);
+    }
+    const std::uint32_t least = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
+    return cp < least || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF) ? 0 : length;
+}
+
+/// `text` as an error message may show it: `"`, `\` and control characters
+/// escaped as JSON writes them, bytes that are not UTF-8 as \xHH, and at most
+/// `max_bytes` of it, then "...". A name or value from a file can thus not
+/// cut a message short (a NUL ends what()) or reach the terminal as a
+/// control sequence.
+[[nodiscard]] inline std::string printable(std::string_view text, std::size_t max_bytes = 80) {
+    static constexpr char hex[] = "0123456789abcdef";
+    std::string out;
+    for (std::size_t i = 0; i < text.size();) {
+        if (out.size() >= max_bytes) return out + "...";
+        const auto c = static_cast<unsigned char>(text[i]);
+        const std::size_t n = utf8_length(text, i);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += static_cast<char>(c);
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (c < 0x20 || c == 0x7F) {
+            out += "\\u00";
+            out += hex[c >> 4U];
+            out += hex[c & 0xFU];
+        } else if (n == 0) {
+            out += "\\x";
+            out += hex[c >> 4U];
+            out += hex[c & 0xFU];
+        } else {
+            out.append(text.substr(i, n));
+            i += n;
+            continue;
+        }
+        ++i;
+    }
+    return out;
+}
+
 struct Value;
 using Array = std::vector<Value>;
 using Object = std::vector<std::pair<std::string, Value>>;  // in file order
 
 struct Value {
-    std::variant<std::nullptr_t, bool, double, std::string, Array, Object> data;
+    using Data = std::variant<std::nullptr_t, bool, double, std::string, Array, Object>;
+    Data data;
     std::size_t line = 0;
+
+    // Declared here and defined below, once Value is complete: in C++20 an
+    // implicit destructor is constexpr, and Clang deciding whether it is
+    // instantiates std::variant's destructor while std::pair<std::string,
+    // Value> (Object's element) is still incomplete, which does not compile.
+    Value(Data value = nullptr, std::size_t at_line = 0);
+    Value(const Value&);
+    Value(Value&&) noexcept;
+    Value& operator=(const Value&);
+    Value& operator=(Value&&) noexcept;
+    ~Value();
 
     [[nodiscard]] bool is_null() const { return std::holds_alternative<std::nullptr_t>(data); }
     [[nodiscard]] bool is_number() const { return std::holds_alternative<double>(data); }
@@ -57,26 +132,38 @@ struct Value {
     [[nodiscard]] bool is_object() const { return std::holds_alternative<Object>(data); }
 
     /// The member `key` of an object, or nullptr.
-    [[nodiscard]] const Value* find(std::string_view key) const {
-        if (const auto* o = std::get_if<Object>(&data))
-            for (const auto& [k, v] : *o)
-                if (k == key) return &v;
-        return nullptr;
-    }
+    [[nodiscard]] const Value* find(std::string_view key) const;
 
-    /// The value as it reads in the file, shortened, for error messages.
-    [[nodiscard]] std::string describe() const {
-        struct Visitor {
-            std::string operator()(std::nullptr_t) const { return "null"; }
-            std::string operator()(bool b) const { return b ? "true" : "false"; }
-            std::string operator()(double d) const { return detail::describe(d); }
-            std::string operator()(const std::string& s) const { return "\"" + s + "\""; }
-            std::string operator()(const Array& a) const { return "an array of " + std::to_string(a.size()); }
-            std::string operator()(const Object&) const { return "an object"; }
-        };
-        return std::visit(Visitor{}, data);
-    }
+    /// The value as it reads in the file, for error messages: a string
+    /// quoted, escaped and shortened (`printable`), a container by its size.
+    [[nodiscard]] std::string describe() const;
 };
+
+inline Value::Value(Data value, std::size_t at_line) : data(std::move(value)), line(at_line) {}
+inline Value::Value(const Value&) = default;
+inline Value::Value(Value&&) noexcept = default;
+inline Value& Value::operator=(const Value&) = default;
+inline Value& Value::operator=(Value&&) noexcept = default;
+inline Value::~Value() = default;
+
+inline const Value* Value::find(std::string_view key) const {
+    if (const auto* o = std::get_if<Object>(&data))
+        for (const auto& [k, v] : *o)
+            if (k == key) return &v;
+    return nullptr;
+}
+
+inline std::string Value::describe() const {
+    struct Visitor {
+        std::string operator()(std::nullptr_t) const { return "null"; }
+        std::string operator()(bool b) const { return b ? "true" : "false"; }
+        std::string operator()(double d) const { return detail::describe(d); }
+        std::string operator()(const std::string& s) const { return "\"" + printable(s) + "\""; }
+        std::string operator()(const Array& a) const { return "an array of " + std::to_string(a.size()); }
+        std::string operator()(const Object&) const { return "an object"; }
+    };
+    return std::visit(Visitor{}, data);
+}
 
 class Parser {
 public:
@@ -141,13 +228,17 @@ private:
             ++pos_;
             return o;
         }
+        // The members so far, as indices into `o` ordered by name: a name
+        // given twice is found in O(log n), so that an object of a million
+        // members (the file size allows that many) takes seconds, not hours.
+        const auto by_name = [&o](std::size_t a, std::size_t b) { return o[a].first < o[b].first; };
+        std::set<std::size_t, decltype(by_name)> names(by_name);
         for (;;) {
             if (peek() != '"') fail("expected a member name in double quotes");
-            std::string key = parse_string();
-            for (const auto& [k, unused] : o)
-                if (k == key) fail("member \"" + key + "\" appears twice");
+            o.emplace_back(parse_string(), Value{});
+            if (!names.insert(o.size() - 1).second) fail("member \"" + printable(o.back().first) + "\" appears twice");
             expect(':');
-            o.emplace_back(std::move(key), parse_value());
+            o.back().second = parse_value();
             const char next = peek();
             ++pos_;
             if (next == '}') return o;
@@ -203,7 +294,7 @@ private:
                 case 'b': s += '\b'; break;
                 case 'f': s += '\f'; break;
                 case 'u': append_code_point(s, parse_escaped_code_point()); break;
-                default: fail(std::string("unknown escape '\\") + e + "' in a string");
+                default: fail("unknown escape '\\" + printable(std::string_view(&e, 1)) + "' in a string");
             }
         }
         fail("unterminated string");
@@ -259,20 +350,11 @@ private:
         }
     }
 
-    // One UTF-8 encoded character from the text, checked (no overlong form,
-    // no surrogate, nothing past U+10FFFF), appended as it is.
+    // One UTF-8 encoded character from the text, checked (`utf8_length`),
+    // appended as it is.
     void append_utf8_sequence(std::string& s) {
-        const auto lead = static_cast<unsigned char>(text_[pos_]);
-        const std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
-        if (length == 0 || lead > 0xF4 || pos_ + length > text_.size()) fail("invalid UTF-8 in a string");
-        std::uint32_t cp = lead & (0x7FU >> length);
-        for (std::size_t k = 1; k < length; ++k) {
-            const auto next = static_cast<unsigned char>(text_[pos_ + k]);
-            if ((next & 0xC0U) != 0x80U) fail("invalid UTF-8 in a string");
-            cp = (cp << 6U) | (next & 0x3FU);
-        }
-        const std::uint32_t least = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
-        if (cp < least || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) fail("invalid UTF-8 in a string");
+        const std::size_t length = utf8_length(text_, pos_);
+        if (length == 0) fail("invalid UTF-8 in a string");
         s.append(text_.substr(pos_, length));
         pos_ += length;
     }
@@ -283,7 +365,7 @@ private:
         return true;
     }
 
-    std::variant<std::nullptr_t, bool, double, std::string, Array, Object> parse_literal() {
+    Value::Data parse_literal() {
         const char c = text_[pos_];
         if (c == 't' && parse_bool_or_null("true")) return true;
         if (c == 'f' && parse_bool_or_null("false")) return false;
@@ -297,13 +379,39 @@ private:
             ++pos_;
         const std::string_view token = text_.substr(start, pos_ - start);
         if (!is_json_number(token))
-            fail("expected a value, found '" + std::string(text_.substr(start, std::max<std::size_t>(token.size(), 1))) +
+            fail("expected a value, found '" + printable(text_.substr(start, std::max<std::size_t>(token.size(), 1))) +
                  "'");
         double v = 0.0;
         const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
-        if (ec == std::errc::result_out_of_range) fail("number " + std::string(token) + " is beyond a double's range");
-        if (ec != std::errc{} || end != token.data() + token.size()) fail("expected a value, found '" + std::string(token) + "'");
+        if (ec == std::errc::result_out_of_range) {
+            // from_chars says so of a number too close to zero as well: that
+            // one is zero (of its sign), as strtod reads it.
+            if (!is_below_one(token)) fail("number " + printable(token) + " is beyond a double's range");
+            return token.front() == '-' ? -0.0 : 0.0;
+        }
+        if (ec != std::errc{} || end != token.data() + token.size())
+            fail("expected a value, found '" + printable(token) + "'");
         return v;
+    }
+
+    // Whether a JSON number's magnitude is below 1 (its first nonzero digit
+    // stands after the decimal point once the exponent is applied): an
+    // out-of-range number is then an underflow, else an overflow.
+    static bool is_below_one(std::string_view t) {
+        const std::size_t end = std::min(t.find_first_of("eE"), t.size());
+        const std::size_t point = std::min(t.find('.'), end);
+        const std::size_t first = t.find_first_of("123456789");
+        if (first >= end) return false;  // zero, never out of range
+        // The power of ten of the first nonzero digit, before the e part.
+        const long long digit = first < point ? static_cast<long long>(point - first) - 1
+                                              : -static_cast<long long>(first - point);
+        long long exponent = 0;
+        std::size_t k = end + 1;
+        const bool negative = k < t.size() && t[k] == '-';
+        if (k < t.size() && (t[k] == '-' || t[k] == '+')) ++k;
+        for (; k < t.size(); ++k)  // saturating, far beyond any double's exponent
+            if (exponent < 1'000'000'000'000LL) exponent = exponent * 10 + (t[k] - '0');
+        return digit + (negative ? -exponent : exponent) < 0;
     }
 
     // RFC 8259: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
