@@ -1,0 +1,12 @@
+// libFuzzer target: the JSON reader on arbitrary bytes (fuzz_checks.hpp).
+// Built and run by .ci/fuzz.
+#include "fuzz_checks.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    (void)aobest::fuzz::check_json(std::string_view(reinterpret_cast<const char*>(data), size));
+    return 0;
+}
