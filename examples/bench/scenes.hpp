@@ -136,9 +136,18 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     const SceneFile planning = file.planning_scene();
     const std::string name = file.task.name.empty() ? path : file.task.name;
     // Planning at its step and with its margins; rollouts at the file's step, as judged.
+    // A scene the backend refuses, or whose goal the part cannot reach, is
+    // refused before any planning, with the file and line of the field.
     auto runner_on = [&]<class Engine>(auto scene_from) {
-        return make_runner(name, backend, file.task, make_planning_dynamics(Engine(scene_from(planning)), file.task),
-                           make_dynamics(Engine(scene_from(file)), file.task));
+        try {
+            auto judged = make_dynamics(Engine(scene_from(file)), file.task);
+            judged.check_start(nominal_start_belief(file.task.start));
+            judged.check_goal(file.task.goal.goal);
+            return make_runner(name, backend, file.task, make_planning_dynamics(Engine(scene_from(planning)), file.task),
+                               std::move(judged));
+        } catch (const InvalidInput& e) {
+            throw file.located(e);
+        }
     };
     if (backend == "analytic")
         return runner_on.template operator()<analytic::PlanarBoxEngine>(

@@ -1,10 +1,8 @@
 // Every input kept in tests/fuzz/regressions/ (inputs the fuzzers of .ci/fuzz
 // found or kept) through the fuzz targets' own code (fuzz_checks.hpp): each
 // must end accepted, or refused with json::ParseError or aobest::InvalidInput
-// and a message; a `Finding` or any other exception fails the test. Inputs in
-// tests/fuzz/reported/ are findings in the scene loader that are reported but
-// not fixed yet: run, but allowed to fail. Also the JSON reader's fixes made on
-// the way, checked directly.
+// and a message; a `Finding` or any other exception fails the test. Also the
+// JSON reader's fixes made on the way, checked directly.
 #include "fuzz_checks.hpp"
 
 #include <doctest/doctest.h>
@@ -33,8 +31,8 @@ std::string bytes_of(const std::filesystem::path& file) {
 }
 
 template <class Check>
-void run_each(Check check, const char* dir = AOBEST_FUZZ_REGRESSION_DIR) {
-    const auto files = kept_inputs(dir);
+void run_each(Check check) {
+    const auto files = kept_inputs(AOBEST_FUZZ_REGRESSION_DIR);
     REQUIRE(files.size() >= 1);
     for (const auto& file : files) {
         INFO("input: ", file.string());
@@ -67,12 +65,6 @@ TEST_CASE("fuzz regressions: each kept input through fuzz_json's checks") {
 
 TEST_CASE("fuzz regressions: each kept input through fuzz_scene's checks") {
     run_each([](const std::string& text) { return aobest::fuzz::check_scene(text); });
-}
-
-// Findings in scene_file.hpp reported but not fixed yet: expected to fail
-// until they are, when their inputs move to regressions/.
-TEST_CASE("fuzz findings reported, not fixed yet: each through fuzz_scene's checks" * doctest::may_fail()) {
-    run_each([](const std::string& text) { return aobest::fuzz::check_scene(text); }, AOBEST_FUZZ_REPORTED_DIR);
 }
 
 TEST_CASE("fuzz regressions: the shipped scenes are accepted and pass the checks of an accepted scene") {

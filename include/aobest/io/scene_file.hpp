@@ -8,6 +8,7 @@
 
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
+#include "aobest/geometry/box_overlap.hpp"
 #include "aobest/io/json.hpp"
 #include "aobest/models/assembly_task.hpp"
 #include "aobest/models/impedance.hpp"
@@ -60,6 +61,22 @@ struct SceneFile {
     ContactSettings contact;
     std::size_t particles = 10;         ///< N of B-EST
     double time_budget_s = 60.0;        ///< planning budget per query
+    /// The line of every field read, under its dotted path (errors found
+    /// after reading, e.g. by a backend, are placed with `located`).
+    std::map<std::string, std::size_t> field_lines;
+
+    /// `error` with the file and line of its field, else of the nearest
+    /// enclosing object the file gave, e.g. "(peg.json:12)".
+    [[nodiscard]] InvalidInput located(const InvalidInput& error) const {
+        auto line = field_lines.find(error.field());
+        for (std::string prefix = error.field(); line == field_lines.end() && !prefix.empty();) {
+            const auto cut = prefix.find_last_of(".[");
+            prefix = cut == std::string::npos ? std::string() : prefix.substr(0, cut);
+            line = field_lines.find(prefix);
+        }
+        const std::string where = line != field_lines.end() ? source + ":" + std::to_string(line->second) : source;
+        return {error.field(), error.message() + " (" + where + ")"};
+    }
 
     /// The scene as the planner integrates it: stepped at `planner.time_step_s`.
     /// Build the planning engine from it and the executing one (rollouts,
@@ -106,7 +123,7 @@ public:
     ObjectReader(const json::Value& value, std::string path, std::map<std::string, std::size_t>& lines,
                  const std::string& source)
         : value_(value), path_(std::move(path)), lines_(lines), source_(source) {
-        if (!value.is_object()) fail(path_, value, "must be an object");
+        if (!value.is_object()) fail(path_.empty() ? "scene_file" : path_, value, "must be an object");
     }
 
     [[nodiscard]] const json::Value* get(const std::string& key) {
@@ -123,10 +140,13 @@ public:
         }
     }
 
-    void count(const std::string& key, std::size_t& out) {
+    /// A whole number in [0, max]; larger ones are refused as written, before
+    /// any conversion could wrap them.
+    void count(const std::string& key, std::size_t& out, std::size_t max = 1'000'000'000'000) {
         if (const json::Value* v = get(key)) {
             const double d = v->is_number() ? std::get<double>(v->data) : -1.0;
-            if (!(d >= 0.0) || d != std::floor(d) || d > 1e12) fail(field(key), *v, "must be a whole number >= 0");
+            if (!(d >= 0.0) || d != std::floor(d)) fail(field(key), *v, "must be a whole number >= 0");
+            if (d > static_cast<double>(max)) fail(field(key), *v, "must be at most " + std::to_string(max));
             out = static_cast<std::size_t>(d);
         }
     }
@@ -171,6 +191,8 @@ public:
         Vector3 r = Vector3::Zero();
         vector3("rotation_rad", r);
         require_finite_entries(field("rotation_rad"), r);
+        if (!std::isfinite(r.norm()))
+            fail(field("rotation_rad"), *get("rotation_rad"), "is too large a rotation vector to be an angle");
         out.orientation = rotation_exp(r);
     }
 
@@ -184,7 +206,7 @@ public:
     void finish() const {
         for (const auto& [key, v] : std::get<json::Object>(value_.data))
             if (std::find(used_.begin(), used_.end(), key) == used_.end())
-                fail(field(key), v, "is not a field of this object");
+                fail(field(key.empty() ? "\"\"" : json::printable(key)), v, "is not a field of this object");
     }
 
     [[noreturn]] void fail(const std::string& field_name, const json::Value& v, const std::string& what) const {
@@ -248,7 +270,134 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
 
 }  // namespace detail
 
+/// Magnitudes of a robot cell. A scene value beyond them is a typo or a slip
+/// of units (millimetres written as metres), refused by its field before an
+/// engine meets it; docs/scene-files.md lists them.
+namespace scene_limits {
+inline constexpr double max_length_m = 10.0;            ///< positions, extents, radii, bounds
+inline constexpr double min_half_extent_m = 1e-5;       ///< a box thinner than this is a slip
+inline constexpr double min_part_mass_kg = 1e-6;
+inline constexpr double max_part_mass_kg = 1000.0;
+inline constexpr double max_apparent_mass_kg = 1e4;
+inline constexpr double max_inertia_kgm2 = 1e3;
+inline constexpr double max_time_step_s = 0.1;
+inline constexpr double max_duration_s = 3600.0;        ///< segments, plans
+inline constexpr double max_time_budget_s = 7 * 86400.0;
+inline constexpr double max_speed_mps = 10.0;
+inline constexpr double max_angular_speed_radps = 100.0;
+inline constexpr double max_stiffness_N_per_m = 1e7;
+inline constexpr double max_rotational_stiffness_Nm_per_rad = 1e5;
+inline constexpr double max_damping_ratio = 100.0;
+inline constexpr double max_force_N = 1e5;
+inline constexpr double max_torque_Nm = 1e4;
+inline constexpr double max_friction = 10.0;
+inline constexpr double max_contact_stiffness_N_per_m = 1e9;  ///< contact_spread
+inline constexpr double max_contact_damping_Ns_per_m = 1e7;
+inline constexpr double max_time_rate_W = 1e6;
+inline constexpr double max_cost_cells = 1e6;
+inline constexpr double max_rotation_sigma_rad = 3.15;  ///< pi, rounded up
+inline constexpr double max_noise_scale = 100.0;
+/// B-EST's N: a tree node holds 128 bytes per particle, so 1000 particles
+/// make a minute's tree of ~10^4 nodes take ~1.3 GB.
+inline constexpr std::size_t max_particles = 1000;
+inline constexpr std::size_t max_solver_iterations = 10000;
+inline constexpr std::size_t max_guide_nodes = 1'000'000;
+}  // namespace scene_limits
+
 namespace detail {
+
+inline void require_magnitude_at_most(std::string_view field, double value, double max) {
+    if (!(std::abs(value) <= max))
+        refuse(field, describe(value), "is implausible for a robot cell: its magnitude must be at most " + describe(max));
+}
+
+inline void require_at_least(std::string_view field, double value, double min) {
+    if (!(value >= min)) refuse(field, describe(value), "is implausible for a robot cell: must be at least " + describe(min));
+}
+
+template <class Derived>
+void require_entries_at_most(const std::string& field, const Derived& v, double max) {
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        require_magnitude_at_most(field + "[" + std::to_string(i) + "]", v[i], max);
+}
+
+// The magnitudes of scene_limits, after the validity checks (so a value seen
+// here is finite and of the right sign).
+inline void require_plausible(const SceneFile& scene) {
+    namespace lim = scene_limits;
+    const AssemblyTask& task = scene.task;
+    for (const auto* list : {&scene.part, &scene.environment})
+        for (std::size_t i = 0; i < list->size(); ++i) {
+            const std::string box = (list == &scene.part ? "part.boxes[" : "environment.boxes[") + std::to_string(i) + "]";
+            require_entries_at_most(box + ".half_extents", (*list)[i].half_extents, lim::max_length_m);
+            for (int a = 0; a < 3; ++a)
+                require_at_least(box + ".half_extents[" + std::to_string(a) + "]", (*list)[i].half_extents[a],
+                                 lim::min_half_extent_m);
+            require_entries_at_most(box + ".position_m", (*list)[i].pose.position, lim::max_length_m);
+        }
+    for (const auto* list : {&scene.part_meshes, &scene.environment_meshes})
+        for (const MeshRef& mesh : *list) require_entries_at_most(mesh.field + ".position_m", mesh.pose.position, lim::max_length_m);
+    require_at_least("part.mass_kg", scene.part_mass_kg, lim::min_part_mass_kg);
+    struct Magnitude {
+        const char* field;
+        double value, max;
+    };
+    const Magnitude magnitudes[] = {
+        {"part.mass_kg", scene.part_mass_kg, lim::max_part_mass_kg},
+        {"apparent_inertia.mass_kg", scene.apparent_inertia.mass_kg, lim::max_apparent_mass_kg},
+        {"apparent_inertia.inertia_kgm2", scene.apparent_inertia.inertia_kgm2, lim::max_inertia_kgm2},
+        {"time_step_s", scene.time_step_s, lim::max_time_step_s},
+        {"planner.time_step_s", scene.plan_time_step_s, lim::max_time_step_s},
+        {"goal.radius_m", task.goal.radius_m, lim::max_length_m},
+        {"goal.rotation_length_m", task.goal.rotation_length_m, lim::max_length_m},
+        {"goal.approach_radius_m", task.goal.approach_radius_m, lim::max_length_m},
+        {"goal.rest_speed_mps", task.goal.rest_speed_mps, lim::max_speed_mps},
+        {"goal.rest_angular_speed_radps", task.goal.rest_angular_speed_radps, lim::max_angular_speed_radps},
+        {"noise.translation_sigma_m", task.noise.translation_sigma_m, lim::max_length_m},
+        {"noise.rotation_sigma_rad", task.noise.rotation_sigma_rad, lim::max_rotation_sigma_rad},
+        {"planner.noise_scale", task.margins.noise_scale, lim::max_noise_scale},
+        {"impedance.translational_stiffness_N_per_m", task.assembly.impedance.translational_stiffness_N_per_m, lim::max_stiffness_N_per_m},
+        {"impedance.rotational_stiffness_Nm_per_rad", task.assembly.impedance.rotational_stiffness_Nm_per_rad, lim::max_rotational_stiffness_Nm_per_rad},
+        {"impedance.damping_ratio", task.assembly.impedance.damping_ratio, lim::max_damping_ratio},
+        {"limits.max_force_N", task.assembly.limits.max_force_N, lim::max_force_N},
+        {"limits.max_torque_Nm", task.assembly.limits.max_torque_Nm, lim::max_torque_Nm},
+        {"contact.friction", scene.contact.friction, lim::max_friction},
+        {"contact.margin_m", scene.contact.margin_m, lim::max_length_m},
+        {"contact.part_facet_m", scene.contact.part_facet_m, lim::max_length_m},
+        {"contact.environment_facet_m", scene.contact.environment_facet_m, lim::max_length_m},
+        {"sampler.max_linear_speed_mps", task.sampler.max_linear_speed_mps, lim::max_speed_mps},
+        {"sampler.max_angular_speed_radps", task.sampler.max_angular_speed_radps, lim::max_angular_speed_radps},
+        {"sampler.max_duration_s", task.sampler.max_duration_s, lim::max_duration_s},
+        {"sampler.stop_duration_s", task.sampler.stop_duration_s, lim::max_duration_s},
+        {"sampler.settle_duration_s", task.sampler.settle_duration_s, lim::max_duration_s},
+        {"sampler.steer_rotation_length_m", task.sampler.steer_rotation_length_m, lim::max_length_m},
+        {"cells.spread_m", task.planner.spread_cell, lim::max_length_m},
+        {"planner.time_budget_s", scene.time_budget_s, lim::max_time_budget_s},
+        {"planner.max_plan_duration_s", task.planner.max_plan_duration_s, lim::max_duration_s},
+        {"planner.cost_cells", task.planner.cost_cells, lim::max_cost_cells},
+        {"planner.time_rate_W", task.time_rate_W, lim::max_time_rate_W},
+    };
+    for (const Magnitude& m : magnitudes) require_magnitude_at_most(m.field, m.value, m.max);
+    for (int a = 0; a < 3; ++a)
+        if (std::isfinite(task.cell_size[a])) require_magnitude_at_most("cells.position_m", task.cell_size[a], lim::max_length_m);
+    require_entries_at_most("start.position_m", task.start.position, lim::max_length_m);
+    require_entries_at_most("goal.position_m", task.goal.goal.position, lim::max_length_m);
+    for (int a = 0; a < 3; ++a) {
+        const std::string axis = "[" + std::to_string(a) + "]";
+        if (std::isfinite(task.assembly.bounds.min_position_m[a]))
+            require_magnitude_at_most("bounds.min_position_m" + axis, task.assembly.bounds.min_position_m[a], lim::max_length_m);
+        if (std::isfinite(task.assembly.bounds.max_position_m[a]))
+            require_magnitude_at_most("bounds.max_position_m" + axis, task.assembly.bounds.max_position_m[a], lim::max_length_m);
+    }
+    const ContactSpread& spread = task.contact_spread;
+    if (spread.friction) require_magnitude_at_most("contact_spread.friction.max", spread.friction->max, lim::max_friction);
+    if (spread.stiffness_N_per_m)
+        require_magnitude_at_most("contact_spread.stiffness_N_per_m.max", spread.stiffness_N_per_m->max,
+                                  lim::max_contact_stiffness_N_per_m);
+    if (spread.damping_Ns_per_m)
+        require_magnitude_at_most("contact_spread.damping_Ns_per_m.max", spread.damping_Ns_per_m->max,
+                                  lim::max_contact_damping_Ns_per_m);
+}
 
 // Gives `value` and everything in it the line `line`.
 inline void place_at_line(json::Value& value, std::size_t line) {
@@ -291,9 +440,9 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
 
 /// Reads a scene from parsed JSON; `source` names the file in errors.
 [[nodiscard]] inline SceneFile read_scene(const json::Value& doc, const std::string& source) {
-    std::map<std::string, std::size_t> lines;
     SceneFile scene;
     scene.source = source;
+    std::map<std::string, std::size_t>& lines = scene.field_lines;
     AssemblyTask& task = scene.task;
     const json::Value empty{json::Object{}, 0};
     detail::ObjectReader root(doc, "", lines, source);
@@ -361,7 +510,7 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     contact.number("friction", scene.contact.friction);
     contact.number("margin_m", scene.contact.margin_m);
     std::size_t iterations = static_cast<std::size_t>(scene.contact.solver_iterations);
-    contact.count("solver_iterations", iterations);
+    contact.count("solver_iterations", iterations, scene_limits::max_solver_iterations);
     scene.contact.solver_iterations = static_cast<int>(iterations);
     contact.number("part_facet_m", scene.contact.part_facet_m);
     contact.number("environment_facet_m", scene.contact.environment_facet_m);
@@ -383,11 +532,18 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     cells.number("spread_m", task.planner.spread_cell);
     cells.finish();
     const AxisMask free = free_axes(task.dof);
+    try {
+        require_positive("cells.position_m", cell_position);
+        require_positive("cells.rotation_rad", cell_rotation);
+        require_non_negative("cells.spread_m", task.planner.spread_cell);
+    } catch (const InvalidInput& e) {
+        throw scene.located(e);
+    }
     for (int a = 0; a < 6; ++a)
         task.cell_size[a] = free[static_cast<std::size_t>(a)] ? (a < 3 ? cell_position : cell_rotation)
                                                                : std::numeric_limits<double>::infinity();
     auto planner = root.object("planner", empty);
-    planner.count("particles", scene.particles);
+    planner.count("particles", scene.particles, scene_limits::max_particles);
     planner.number("time_budget_s", scene.time_budget_s);
     scene.plan_time_step_s = scene.time_step_s;
     planner.number("time_step_s", scene.plan_time_step_s);
@@ -395,7 +551,7 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     planner.number("max_plan_duration_s", task.planner.max_plan_duration_s);
     planner.number("cost_cells", task.planner.cost_cells);
     planner.number("goal_bias", task.planner.goal_bias);
-    planner.count("guide_nodes", task.planner.guide_nodes);
+    planner.count("guide_nodes", task.planner.guide_nodes, scene_limits::max_guide_nodes);
     planner.number("directed_share", task.planner.directed_share);
     planner.choice("belief_sampling", task.belief_sampling,
                    std::array{BeliefSampling::independent, BeliefSampling::stratified},
@@ -442,21 +598,26 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
             detail::refuse("planner.time_step_s", detail::describe(scene.plan_time_step_s),
                            "must be a whole multiple of time_step_s = " + detail::describe(scene.time_step_s) +
                                ", so that plans can be executed at it");
+        // Magnitudes before the step counts, so a huge duration is named, not the step.
+        detail::require_plausible(scene);
         task.sampler.validate(scene.time_step_s, "time_step_s");
         task.sampler.validate(scene.plan_time_step_s, "planner.time_step_s");
         task.planner.validate();
         task.margins.validate();
+        // What the margins make of the limits and the goal the planner uses (the
+        // noise it draws with is bounded by the magnitudes).
+        task.planning_assembly().limits.validate();
+        task.planning_goal().validate();
         require_positive("planner.time_rate_W", task.time_rate_W);
+        task.require_poses_within_bounds();
+        // The boxes alone, whatever engine the scene goes to (meshes: the
+        // engine's own check when a planner is made).
+        require_reachable_goal(part_overlap_depth(scene.part, task.goal.goal, scene.environment));
+        if (const double depth = part_overlap_depth(scene.part, task.start, scene.environment); depth > 1e-6)
+            detail::refuse("start.position_m", detail::describe(depth) + " m",
+                           "of overlap: the start is in collision with the environment");
     } catch (const InvalidInput& e) {
-        // The line of the field, else of the nearest enclosing object read.
-        auto line = lines.find(e.field());
-        for (std::string prefix = e.field(); line == lines.end() && !prefix.empty();) {
-            const auto cut = prefix.find_last_of(".[");
-            prefix = cut == std::string::npos ? std::string() : prefix.substr(0, cut);
-            line = lines.find(prefix);
-        }
-        const std::string where = line != lines.end() ? source + ":" + std::to_string(line->second) : source;
-        throw InvalidInput(e.field(), e.message() + " (" + where + ")");
+        throw scene.located(e);
     }
     return scene;
 }

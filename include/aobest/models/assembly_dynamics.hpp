@@ -57,6 +57,21 @@ struct AssemblyParams {
     }
 };
 
+/// The deepest overlap of the part with the environment at the goal pose
+/// that still lets it get there (m). Parts resting at their goal report a few
+/// micrometres at most (a tessellated mesh's facets); a peg 0.05 mm wider
+/// than its hole overlaps each wall by 25 micrometres.
+inline constexpr double goal_overlap_tolerance_m = 1e-5;
+
+/// Refuses a goal at which the part overlaps the environment by `depth_m`,
+/// deeper than `tolerance_m`.
+inline void require_reachable_goal(double depth_m, double tolerance_m = goal_overlap_tolerance_m) {
+    if (depth_m > tolerance_m)
+        detail::refuse("goal.position_m", detail::describe(depth_m) + " m",
+                       "of overlap with the environment at the goal pose (more than " + detail::describe(tolerance_m) +
+                           " m): the part cannot reach the goal; is it wider than its hole?");
+}
+
 template <ContactEngine Engine, CostFunction<ImpedanceSample> Cost = SpringWork>
 class AssemblyDynamics {
 public:
@@ -232,6 +247,17 @@ public:
                 detail::refuse("start.particles[" + std::to_string(i) + "]", detail::describe(depth) + " m",
                                "of overlap: the start is in collision with the environment");
         }
+    }
+
+    /// Refuses a goal the part cannot reach: the part placed at `goal`
+    /// overlaps the environment deeper than `tolerance_m` (a part wider than
+    /// its hole, a goal inside a wall).
+    void check_goal(const Pose& goal, double tolerance_m = goal_overlap_tolerance_m) const {
+        require_finite_entries("goal.position_m", goal.position);
+        auto world = engine_.make_world(1);
+        world.set_enabled(0, true);
+        world.reset_body(0, goal, Twist::Zero());
+        require_reachable_goal(world.penetration_depth(0), tolerance_m);
     }
 
 private:

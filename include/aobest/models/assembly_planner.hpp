@@ -33,7 +33,9 @@ template <class Dynamics>
     if (task.planner.directed_share > 0.0 && !task.assembly.bounds.finite())
         detail::refuse("planner.directed_share", detail::describe(task.planner.directed_share),
                        "needs finite bounds.min_position_m and bounds.max_position_m to draw targets in");
+    task.require_poses_within_bounds();
     dynamics.check_start(start);
+    dynamics.check_goal(task.goal.goal);
     return AssemblyBest<Dynamics>(dynamics, ParticleGoalBall(task.planning_goal()),
                                   PiecewiseLinearVelocity(task.sampler, dynamics.time_step(), task.assembly.bounds),
                                   GridCellMap6(task.cell_size), std::move(start), task.planner,

@@ -54,6 +54,24 @@ struct AssemblyTask {
     Vector6 cell_size = Vector6::Constant(std::numeric_limits<double>::infinity());  ///< per projection axis
     BestParams planner;
 
+    /// Refuses a start or a goal outside the set-point bounds: the planner
+    /// could never leave the one nor reach the other.
+    void require_poses_within_bounds() const {
+        const SetPointBounds& b = assembly.bounds;
+        for (const auto& [field, pose] : {std::pair{"start", &start}, std::pair{"goal", &goal.goal}}) {
+            for (int a = 0; a < 3; ++a)
+                if (!(pose->position[a] >= b.min_position_m[a] && pose->position[a] <= b.max_position_m[a]))
+                    detail::refuse(std::string(field) + ".position_m[" + std::to_string(a) + "]",
+                                   detail::describe(pose->position[a]),
+                                   "lies outside the set-point bounds [" + detail::describe(b.min_position_m[a]) + ", " +
+                                       detail::describe(b.max_position_m[a]) + "] (bounds.min_position_m, .max_position_m)");
+            const double angle = rotation_log(pose->orientation * b.reference_orientation.conjugate()).norm();
+            if (!(angle <= b.max_rotation_rad))
+                detail::refuse(std::string(field) + ".rotation_rad", detail::describe(angle) + " rad",
+                               "turns farther than bounds.max_rotation_rad = " + detail::describe(b.max_rotation_rad));
+        }
+    }
+
     /// Where plans are judged: the true start distribution.
     [[nodiscard]] StartDistribution start_distribution() const { return {start, noise, dof, contact_spread}; }
 

@@ -84,9 +84,10 @@ const std::vector<FieldRow<Model>> rows{
      becomes(0.002)},
     {"start.rotation_rad", "[0, 0.01, 0]",
      [](const Model& m) { return rotation_log(start(m).set_point.pose.orientation).y(); }, becomes(0.01)},
-    {"goal.position_m", "[0.001, 0, 0]", [](const Model& m) { return goal(m).goal.position.x(); }, becomes(0.001)},
-    {"goal.rotation_rad", "[0, 0.02, 0]", [](const Model& m) { return rotation_log(goal(m).goal.orientation).y(); },
-     becomes(0.02)},
+    // The goal moves within the hole's clearance: a goal in its wall or floor is refused.
+    {"goal.position_m", "[0, 0, 0.001]", [](const Model& m) { return goal(m).goal.position.z(); }, becomes(0.001)},
+    {"goal.rotation_rad", "[0, 0.001, 0]", [](const Model& m) { return rotation_log(goal(m).goal.orientation).y(); },
+     becomes(0.001)},
     {"goal.radius_m", "0.002", [](const Model& m) { return goal(m).radius_m; }, becomes(0.002)},
     {"goal.rotation_length_m", "0.03", [](const Model& m) { return goal(m).rotation_length_m; }, becomes(0.03)},
     {"goal.fraction", "0.8", [](const Model& m) { return goal(m).fraction; }, becomes(0.8)},

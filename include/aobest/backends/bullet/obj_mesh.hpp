@@ -13,13 +13,45 @@
 
 #include <tiny_obj_loader.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace aobest {
+
+namespace detail {
+
+// tinyobjloader reads a vertex coordinate it cannot parse ("abc", "nan") as
+// 0, so each `v` line is checked first: 3 to 7 tokens (x y z, optional w or
+// colour), each a finite number.
+inline void require_finite_obj_vertices(const std::string& path, const std::string& field) {
+    std::ifstream file(path);
+    std::string line;
+    for (std::size_t number = 1; std::getline(file, line); ++number) {
+        if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+        std::istringstream tokens(line.substr(2));
+        std::size_t count = 0;
+        for (std::string token; tokens >> token; ++count) {
+            double value = 0.0;
+            const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+            if (error != std::errc{} || end != token.data() + token.size() || !std::isfinite(value))
+                refuse(field + ".path", "\"" + path + "\"",
+                       "line " + std::to_string(number) + ": vertex coordinate '" + token + "' is not a finite number");
+        }
+        if (count < 3 || count > 7)
+            refuse(field + ".path", "\"" + path + "\"",
+                   "line " + std::to_string(number) + ": a vertex needs 3 coordinates, the line has " + std::to_string(count));
+    }
+}
+
+}  // namespace detail
 
 /// The convex pieces of the OBJ file `path`, vertices multiplied by `scale`
 /// (1 for metres, 0.001 for millimetres) and placed at `pose`. Errors name
@@ -27,6 +59,9 @@ namespace aobest {
 [[nodiscard]] inline std::vector<ConvexPiece> read_obj_pieces(const std::string& path, double scale, const Pose& pose,
                                                              const std::string& field) {
     if (!(scale > 0.0) || !std::isfinite(scale)) detail::refuse(field + ".scale", detail::describe(scale), "must be > 0");
+    if (std::error_code error; !std::filesystem::is_regular_file(path, error))
+        detail::refuse(field + ".path", "\"" + path + "\"", "is not a regular file one can read");
+    detail::require_finite_obj_vertices(path, field);
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;
     config.vertex_color = false;
@@ -44,10 +79,7 @@ namespace aobest {
         ConvexPiece piece{pose, {}};
         for (const int v : used) {
             const auto at = static_cast<std::size_t>(3 * v);
-            const Vector3 p(positions[at], positions[at + 1], positions[at + 2]);
-            if (!p.allFinite())
-                detail::refuse(field + ".path", "\"" + path + "\"", "has a non-finite vertex in object \"" + shape.name + "\"");
-            piece.vertices.push_back(scale * p);
+            piece.vertices.push_back(scale * Vector3(positions[at], positions[at + 1], positions[at + 2]));
         }
         if (piece.vertices.size() < 4)
             detail::refuse(field + ".path", "\"" + path + "\"",
