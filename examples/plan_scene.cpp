@@ -47,8 +47,13 @@ int run(int argc, char** argv) {
     require_writable_prefix(prefix);
 
     const TerminalProgress progress;
+    stop_on_interrupt();
     const QueryRecord record = runner->run(options, seed, progress.line(planner + " " + runner->scene, 0, 1, 0));
     progress.clear();
+    if (interrupt_requested) {
+        std::fprintf(stderr, "aobest-plan: interrupted: no plan written\n");
+        return interrupted_exit_status;
+    }
     if (!record.solved) {
         std::printf("%s: no plan within %.3g s (%zu iterations, %zu nodes)\n", runner->scene.c_str(), options.time_s,
                     record.iterations, record.nodes);

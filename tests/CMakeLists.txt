@@ -51,6 +51,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/planners/best_rules.cpp
     unit/planners/ao_x.cpp
     unit/planners/held_out_check.cpp
+    unit/planners/budget.cpp
     unit/io/json.cpp
     unit/io/trajectory_export.cpp
     unit/io/scene_file.cpp
@@ -174,5 +175,8 @@ if(Boost_FOUND)
 endif()
 if(TARGET aobest-campaign)
     add_subdirectory(campaign)
+endif()
+if(TARGET aobest-plan AND TARGET aobest-bench)
+    add_subdirectory(bad_input)
 endif()
 add_subdirectory(fuzz)

@@ -200,12 +200,17 @@ int run(int argc, char** argv) {
     const std::string label = to_string(options.planner) + " " + runner->scene;
     std::vector<QueryRecord> records;
     std::size_t solved = 0;
-    for (std::size_t q = 0; q < queries; ++q) {
+    stop_on_interrupt();
+    for (std::size_t q = 0; q < queries && !interrupt_requested; ++q) {
         records.push_back(runner->run(options, aobest::Rng::derive_seed(seed, q),
                                       progress.line(label, q, queries, solved)));
         solved += records.back().solved ? 1U : 0U;
     }
     progress.clear();
+    if (interrupt_requested) {
+        std::fprintf(stderr, "aobest-bench: interrupted: no summary, nothing written\n");
+        return interrupted_exit_status;
+    }
 
     const Summary summary = summarize(records);
     std::printf("scene %s, backend %s (rollouts on %s), planner %s, particles %zu, %zu queries of %.3g s, %zu rollouts per plan\n",

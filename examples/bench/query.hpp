@@ -3,6 +3,8 @@
 // wall-clock budget, then evaluate the plan by Monte-Carlo rollouts. Shared by
 // aobest-bench and the demo.
 
+#include "interrupt.hpp"
+
 #include <aobest/aobest.hpp>
 
 #include <algorithm>
@@ -131,6 +133,7 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     for (std::size_t i = 0; i < start.particle_count(); ++i) record.planning_grasps.push_back(start.grasp_error(i));
     auto planner = make_best(dynamics, planning, std::move(start), seed);
     Termination stop(options.time_s, options.iterations > 0 ? options.iterations : Termination::unlimited_iterations);
+    stop.stop_when(interrupt_requested);
     if (progress) stop.on_progress(progress, 0.2);
 
     record.seed = seed;
@@ -168,7 +171,7 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     record.iterations = planner.iterations();
     record.expansions = planner.stats();
     record.nodes = planner.node_count();
-    if (!record.solved) return record;
+    if (!record.solved || interrupt_requested) return record;  // an interrupted query is thrown away
     record.time_to_first_s = record.cost_history.front().first;
     record.cost = plan.cost;
     record.plan_duration_s = plan.duration_s();

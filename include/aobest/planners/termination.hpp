@@ -6,6 +6,7 @@
 
 #include "aobest/errors.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <functional>
@@ -51,8 +52,14 @@ public:
         period_s_ = period_s;
     }
 
+    /// Also stops as soon as `flag` is set (by another thread, or a signal
+    /// handler: a lock-free atomic store is async-signal-safe). A planner
+    /// polls it once per expansion, so a cancel takes effect within one.
+    void stop_when(const std::atomic<bool>& flag) { cancel_ = &flag; }
+
     [[nodiscard]] bool reached(std::size_t iterations) const {
-        return iterations >= max_iterations_ || elapsed_s() >= seconds_;
+        return iterations >= max_iterations_ || elapsed_s() >= seconds_ ||
+               (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed));
     }
 
     [[nodiscard]] double elapsed_s() const {
@@ -83,6 +90,7 @@ private:
     Clock::time_point start_;
     double seconds_ = 0.0;
     std::size_t max_iterations_;
+    const std::atomic<bool>* cancel_ = nullptr;
     std::function<void(const Progress&)> callback_;
     double period_s_ = 0.25;
     double last_report_s_ = -std::numeric_limits<double>::infinity();
