@@ -606,8 +606,13 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
         task.margins.validate();
         // What the margins make of the limits and the goal the planner uses (the
         // noise it draws with is bounded by the magnitudes).
-        task.planning_assembly().limits.validate();
-        task.planning_goal().validate();
+        try {
+            task.planning_assembly().limits.validate();
+            task.planning_goal().validate();
+        } catch (const InvalidInput& e) {
+            throw InvalidInput(e.field(), e.message() + " once multiplied by its planning margin "
+                                                        "(planner.wrench_fraction, planner.goal_radius_fraction)");
+        }
         require_positive("planner.time_rate_W", task.time_rate_W);
         task.require_poses_within_bounds();
         // The boxes alone, whatever engine the scene goes to (meshes: the
