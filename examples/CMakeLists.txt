@@ -1,11 +1,14 @@
-# Examples, the README's demo and the benchmark harness. Each links the
-# physics backends that were found (AOBEST_BENCH_WITH_<BACKEND> tells the
-# sources which).
-function(aobest_add_example name)
+# Examples a user copies, each on the library's public headers only, and
+# (harness/) the benchmark harness: the README's demo, aobest-plan,
+# aobest-bench, the campaigns of the paper's experiments and their tools.
+# Every executable goes to build/examples/.
+
+# An executable over aobest::core and each physics backend that was found
+# (AOBEST_BENCH_WITH_<BACKEND> tells the sources which).
+function(aobest_add_executable name)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE aobest::core)
-    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench")
-    target_compile_definitions(${name} PRIVATE AOBEST_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/examples")
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
         target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
     endif()
@@ -19,38 +22,9 @@ function(aobest_add_example name)
     endif()
 endfunction()
 
-aobest_add_example(aobest-bench bench/aobest_bench.cpp)
-aobest_add_example(aobest-demo demo.cpp)
-aobest_add_example(aobest-custom-dynamics custom_dynamics.cpp)
-aobest_add_example(aobest-physics-bench bench/physics_bench.cpp)
-aobest_add_example(aobest-plan plan_scene.cpp)
-
-# Stored campaign plans rolled out again (aobest-rollout): reads the kept
-# .json.gz files through zlib.
-find_package(ZLIB)
-if(ZLIB_FOUND)
-    aobest_add_example(aobest-rollout bench/aobest_rollout.cpp)
-    target_link_libraries(aobest-rollout PRIVATE ZLIB::ZLIB)
-else()
-    message(STATUS "aobest: no aobest-rollout (needs zlib1g-dev)")
+aobest_add_executable(aobest-custom-dynamics custom_dynamics.cpp)
+if(TARGET aobest::bullet)
+    aobest_add_executable(aobest-plan-scene-file plan_scene_file.cpp)
 endif()
 
-# The paper's experiments (aobest-campaign): p-values from Boost.Math, and,
-# when Open MPI is found, queries spread over the ranks of mpirun.
-option(AOBEST_WITH_MPI "Build aobest-campaign with MPI when it is found" ON)
-find_package(Boost 1.74 CONFIG)
-if(Boost_FOUND)
-    aobest_add_example(aobest-campaign bench/aobest_campaign.cpp)
-    target_link_libraries(aobest-campaign PRIVATE Boost::headers)
-    if(AOBEST_WITH_MPI)
-        find_package(MPI COMPONENTS CXX)
-    endif()
-    if(MPI_CXX_FOUND)
-        target_link_libraries(aobest-campaign PRIVATE MPI::MPI_CXX)
-        target_compile_definitions(aobest-campaign PRIVATE AOBEST_CAMPAIGN_WITH_MPI)
-    else()
-        message(STATUS "aobest: aobest-campaign without MPI (needs libopenmpi-dev)")
-    endif()
-else()
-    message(STATUS "aobest: no aobest-campaign (needs libboost-dev for Boost.Math)")
-endif()
+add_subdirectory(harness)

@@ -98,6 +98,9 @@ add_subdirectory(cmake)
 add_test(NAME layering.headers_point_down
     COMMAND "${CMAKE_COMMAND}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
         -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
+add_test(NAME layering.examples_use_public_headers
+    COMMAND "${CMAKE_COMMAND}" "-DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/examples_use_public_headers.cmake")
 add_test(NAME layering.refuses_a_core_header_including_a_backend
     COMMAND "${CMAKE_COMMAND}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
         "-DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake"
@@ -126,6 +129,16 @@ aobest_add_expect_test(examples.custom_dynamics EXIT 0 MATCH "custom dynamics: p
     MATCH_2 "hypotheses end within .0\\.1[78]"
     COMMAND $<TARGET_FILE:aobest-custom-dynamics>)
 
+# The example to copy for a scene file: it plans Peg-3D on Bullet, checks the
+# plan on fresh grasps and writes the 200 Hz trajectory (exit 0 only then).
+if(TARGET aobest-plan-scene-file)
+    aobest_add_expect_test(examples.plan_scene_file EXIT 0
+        MATCH "peg-3d: cost 0\\.[0-9]+, [0-9.]+ s of motion; [0-9]+ % of 100 fresh grasps assembled"
+        MATCH_2 "wrote .*examples-plan-scene-file\\.csv \\([0-9]+ set points at 200 Hz\\)"
+        COMMAND $<TARGET_FILE:aobest-plan-scene-file> "${PROJECT_SOURCE_DIR}/examples/scenes/peg-3d.json" 30
+            "${CMAKE_CURRENT_BINARY_DIR}/examples-plan-scene-file")
+endif()
+
 # The harness, end to end: a plan made in one engine is rolled out in the
 # other, and options that cannot go together are refused by name.
 if(TARGET aobest-bench)
@@ -152,8 +165,8 @@ if(TARGET aobest-bench)
     if(Python3_Interpreter_FOUND)
         add_test(NAME harness.eval_json_both_readings
             COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:aobest-bench> -DPYTHON=${Python3_EXECUTABLE}
-                -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/bench/eval_json_consistent.py
-                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/eval_json.cmake)
+                -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/harness/eval_json_consistent.py
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/harness/eval_json.cmake)
     endif()
     if(TARGET aobest::bullet AND TARGET aobest::simbody)
         aobest_add_expect_test(harness.cross_engine_rollouts EXIT 0
@@ -169,9 +182,9 @@ endif()
 # every figure drawn from what they write).
 find_package(Boost 1.74 CONFIG)
 if(Boost_FOUND)
-    aobest_add_test_executable(aobest-bench-tests bench/statistics.cpp bench/output_file.cpp)
+    aobest_add_test_executable(aobest-bench-tests harness/statistics.cpp harness/output_file.cpp)
     target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
-    target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/bench")
+    target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/harness")
 endif()
 if(TARGET aobest-campaign)
     add_subdirectory(campaign)

@@ -1,0 +1,47 @@
+# The benchmark harness: the README's demo, aobest-plan, aobest-bench,
+# aobest-physics-bench, and the paper's campaigns (aobest-campaign,
+# aobest-rollout). Its headers are its own, not the library's; its tests are
+# tests/harness, tests/campaign, tests/bad_input and the harness.* tests.
+
+# A harness tool: an executable of examples/ that also sees the harness's
+# headers and the shipped scenes.
+function(aobest_add_harness_tool name)
+    aobest_add_executable(${name} ${ARGN})
+    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_compile_definitions(${name} PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+endfunction()
+
+aobest_add_harness_tool(aobest-demo demo.cpp)
+aobest_add_harness_tool(aobest-plan plan_scene.cpp)
+aobest_add_harness_tool(aobest-bench aobest_bench.cpp)
+aobest_add_harness_tool(aobest-physics-bench physics_bench.cpp)
+
+# Stored campaign plans rolled out again (aobest-rollout): reads the kept
+# .json.gz files through zlib.
+find_package(ZLIB)
+if(ZLIB_FOUND)
+    aobest_add_harness_tool(aobest-rollout aobest_rollout.cpp)
+    target_link_libraries(aobest-rollout PRIVATE ZLIB::ZLIB)
+else()
+    message(STATUS "aobest: no aobest-rollout (needs zlib1g-dev)")
+endif()
+
+# The paper's experiments (aobest-campaign): p-values from Boost.Math, and,
+# when Open MPI is found, queries spread over the ranks of mpirun.
+option(AOBEST_WITH_MPI "Build aobest-campaign with MPI when it is found" ON)
+find_package(Boost 1.74 CONFIG)
+if(Boost_FOUND)
+    aobest_add_harness_tool(aobest-campaign aobest_campaign.cpp)
+    target_link_libraries(aobest-campaign PRIVATE Boost::headers)
+    if(AOBEST_WITH_MPI)
+        find_package(MPI COMPONENTS CXX)
+    endif()
+    if(MPI_CXX_FOUND)
+        target_link_libraries(aobest-campaign PRIVATE MPI::MPI_CXX)
+        target_compile_definitions(aobest-campaign PRIVATE AOBEST_CAMPAIGN_WITH_MPI)
+    else()
+        message(STATUS "aobest: aobest-campaign without MPI (needs libopenmpi-dev)")
+    endif()
+else()
+    message(STATUS "aobest: no aobest-campaign (needs libboost-dev for Boost.Math)")
+endif()
