@@ -53,9 +53,13 @@ aobest_add_test_executable(aobest-unit-tests
     unit/planners/held_out_check.cpp
     unit/planners/budget.cpp
     unit/io/json.cpp
+    unit/io/json_against_nlohmann.cpp
     unit/io/trajectory_export.cpp
     unit/io/scene_file.cpp
     unit/io/scene_fields.cpp)
+# nlohmann's parser is the reference the scene reader is tested against.
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+target_link_libraries(aobest-unit-tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(aobest-unit-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
     AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 

@@ -3,10 +3,16 @@
 # aobest-rollout). Its headers are its own, not the library's; its tests are
 # tests/harness, tests/campaign, tests/bad_input and the harness.* tests.
 
+# Its command lines are CLI11's, the JSON it writes nlohmann's (both
+# header-only Debian packages that cmake/install-deps.sh installs).
+find_package(CLI11 2.1 CONFIG REQUIRED)
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+
 # A harness tool: an executable of examples/ that also sees the harness's
 # headers and the shipped scenes.
 function(aobest_add_harness_tool name)
     aobest_add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
     target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
     target_compile_definitions(${name} PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endfunction()

@@ -23,174 +23,177 @@ namespace {
 
 using namespace aobest::bench;
 
-constexpr const char* usage = R"(usage: aobest-bench [options]
-  --scene NAME          scene to plan (default toy-peg); --list shows them
-  --backend NAME        physics backend (default analytic)
-  --eval-backend NAME   evaluate the plans' rollouts on this backend instead (same scene):
-                        a plan made in one engine, run in another
-  --scene-file PATH     plan the scene in a scene file (docs/scene-files.md) instead
-  --planner KIND        est | best | ao-best (default best); est = one nominal particle
-  --config NAME         default | paper (default: default): paper plans with the paper's
-                        Algorithm 1 as written (parents through the cells only, random
-                        controls only, one expansion at a time)
-  --particles N         particles of B-EST and AO-B-EST (default 10)
-  --plan-time-step S    integrate planning at S seconds, a whole multiple of the scene's step;
-                        the plans are still rolled out at the scene's step (default: the scene
-                        file's planner.time_step_s)
-  --time S              wall-clock budget per query in seconds (default 10)
-  --max-expansions E    also stop a query after E expansions, whichever budget ends first
-                        (default 0 = time only); with a long --time the trees and plans
-                        no longer depend on the machine's speed
-  --queries Q           number of queries (default 10)
-  --rollouts M          Monte-Carlo rollouts per plan, 0 for none (default 200)
-  --eval-mode MODE      strict | as-executed | both (default both): strict fails a rollout the
-                        moment it passes the wrench limit (the paper's reading); as-executed
-                        runs the plan to its end whatever the wrench and records each
-                        rollout's peak force and torque; both gives both from one run
-  --seed S              base seed (default 1)
-  --threads T           threads of one pool: a batch's expansions with --batch, else each
-                        expansion's particles; and the rollouts' particles (default 1)
-  --batch B             expansions drawn together and integrated on the threads (default 1:
-                        Algorithm 1 as written; the tree depends on B, not on T)
-  --tree MODE           AO-B-EST between rounds: reuse | restart (default reuse)
-  --cost-at LIST        also report, at these times (e.g. 1,10), the share of queries
-                        solved and their median best cost
-  --json FILE           write every query and the summary to FILE
-  --list                list scenes and backends
-  --help                this text
-scene changes and departures from the paper, each off by default:
-)";
-
-aobest::EvaluationSemantics parse_eval_mode(const std::string& s) {
-    using aobest::EvaluationSemantics;
-    for (const auto mode : {EvaluationSemantics::strict, EvaluationSemantics::as_executed, EvaluationSemantics::both})
-        if (s == to_string(mode)) return mode;
-    throw UsageError("--eval-mode: value '" + s + "' is not one of strict, as-executed, both");
-}
-
-PlannerKind parse_planner(const std::string& s) {
-    if (s == "est") return PlannerKind::est;
-    if (s == "best") return PlannerKind::best;
-    if (s == "ao-best") return PlannerKind::ao_best;
-    throw UsageError("--planner: value '" + s + "' is not one of est, best, ao-best");
-}
+/// The --eval-mode names.
+const std::vector<std::pair<std::string, aobest::EvaluationSemantics>> eval_mode_names{
+    {"strict", aobest::EvaluationSemantics::strict},
+    {"as-executed", aobest::EvaluationSemantics::as_executed},
+    {"both", aobest::EvaluationSemantics::both}};
 
 void write_json(const std::string& path, const SceneRunner& runner, const RunnerSettings& settings,
                 const std::string& eval_backend, const QueryOptions& options,
                 std::uint64_t seed, std::size_t threads, const std::vector<QueryRecord>& records,
                 const Summary& summary, const std::vector<double>& checkpoints) {
-    OutputFile file(path, "--json");
-    JsonWriter json(file.stream());
-    json.begin_object();
-    json.field("scene", runner.scene).field("backend", runner.backend).field("eval_backend", eval_backend);
-    json.field("planner", to_string(options.planner)).field("config", options.algorithm1 ? "paper" : "default");
-    json.field("plan_time_step_s", runner.plan_time_step_s).field("time_step_s", runner.time_step_s);
-    json.field("particles", options.planner == PlannerKind::est ? std::size_t{1} : options.particles);
-    json.field("time_budget_s", options.time_s).field("max_expansions", options.iterations);
-    json.field("rollouts", options.rollouts).field("eval_mode", std::string(to_string(options.semantics)));
-    json.field("seed", static_cast<std::size_t>(seed)).field("threads", threads);
-    json.key("set").begin_array();
-    for (const auto& [member, text] : settings.overrides) json.value(member + "=" + text);
-    json.end_array();
-    json.field("tree", options.reuse_tree ? "reuse" : "restart").field("batch", options.batch_size);
-    json.field("shortcut_trials", options.shortcut_trials);
-    json.field("held_out", options.held_out).field("held_out_min_success", options.held_out_min_success);
-    json.field("held_out_z", options.held_out_z);
-    json.key("queries").begin_array();
+    Json doc;
+    doc["scene"] = runner.scene;
+    doc["backend"] = runner.backend;
+    doc["eval_backend"] = eval_backend;
+    doc["planner"] = to_string(options.planner);
+    doc["config"] = options.algorithm1 ? "paper" : "default";
+    doc["plan_time_step_s"] = runner.plan_time_step_s;
+    doc["time_step_s"] = runner.time_step_s;
+    doc["particles"] = options.planner == PlannerKind::est ? std::size_t{1} : options.particles;
+    doc["time_budget_s"] = options.time_s;
+    doc["max_expansions"] = options.iterations;
+    doc["rollouts"] = options.rollouts;
+    doc["eval_mode"] = to_string(options.semantics);
+    doc["seed"] = seed;
+    doc["threads"] = threads;
+    doc["set"] = Json::array();
+    for (const auto& [member, text] : settings.overrides) doc["set"].push_back(member + "=" + text);
+    doc["tree"] = options.reuse_tree ? "reuse" : "restart";
+    doc["batch"] = options.batch_size;
+    doc["shortcut_trials"] = options.shortcut_trials;
+    doc["held_out"] = options.held_out;
+    doc["held_out_min_success"] = options.held_out_min_success;
+    doc["held_out_z"] = options.held_out_z;
+    doc["queries"] = Json::array();
     for (const auto& r : records) {
-        json.begin_object();
-        write_query_fields(json, r);
-        json.field("eval_success", r.eval_success).field("eval_success_as_executed", r.eval_success_as_executed);
-        json.key("rollouts");
-        write_rollouts(json, r.eval_rollouts);
-        json.field("held_out_success", r.held_out_success).field("candidates", r.candidates);
-        json.field("held_out_passed", r.held_out_passed);
-        json.end_object();
+        Json q = query_json(r);
+        q["eval_success"] = r.eval_success;
+        q["eval_success_as_executed"] = r.eval_success_as_executed;
+        q["rollouts"] = rollouts_json(r.eval_rollouts);
+        q["held_out_success"] = r.held_out_success;
+        q["candidates"] = r.candidates;
+        q["held_out_passed"] = r.held_out_passed;
+        doc["queries"].push_back(std::move(q));
     }
-    json.end_array();
-    json.key("summary").begin_object();
-    json.field("queries", summary.queries).field("solve_rate", summary.solve_rate);
-    json.field("median_time_to_first_s", summary.median_time_to_first_s);
-    json.field("median_cost", summary.median_cost);
-    json.field("mean_eval_success", summary.mean_eval_success);
-    json.field("mean_eval_success_all", summary.mean_eval_success_all);
-    json.field("mean_eval_success_as_executed", summary.mean_eval_success_as_executed);
-    json.field("mean_eval_success_as_executed_all", summary.mean_eval_success_as_executed_all);
-    json.key("cost_at_s").begin_object();
+    Json& s = doc["summary"];
+    s["queries"] = summary.queries;
+    s["solve_rate"] = summary.solve_rate;
+    s["median_time_to_first_s"] = summary.median_time_to_first_s;
+    s["median_cost"] = summary.median_cost;
+    s["mean_eval_success"] = summary.mean_eval_success;
+    s["mean_eval_success_all"] = summary.mean_eval_success_all;
+    s["mean_eval_success_as_executed"] = summary.mean_eval_success_as_executed;
+    s["mean_eval_success_as_executed_all"] = summary.mean_eval_success_as_executed_all;
+    s["cost_at_s"] = Json::object();
     for (const double t : checkpoints) {
         const CostAt c = cost_at(records, t);
-        json.key(aobest::detail::describe(t)).begin_object();
-        json.field("solved_fraction", c.solved_fraction).field("median_cost", c.median_cost);
-        json.end_object();
+        s["cost_at_s"][aobest::detail::describe(t)] = {{"solved_fraction", c.solved_fraction},
+                                                         {"median_cost", c.median_cost}};
     }
-    json.end_object();
-    json.end_object();
-    json.end_object();
-    file.commit();
+    write_json_file(path, "--json", doc);
 }
 
 int run(int argc, char** argv) {
-    std::vector<std::string> flags{"--scene", "--scene-file", "--backend", "--eval-backend", "--planner",
-                                   "--config", "--particles", "--plan-time-step", "--time", "--max-expansions",
-                                   "--queries", "--rollouts", "--eval-mode", "--seed", "--threads",
-                                   "--batch", "--tree", "--cost-at", "--json"};
-    flags.insert(flags.end(), lever_flag_names.begin(), lever_flag_names.end());
-    const Arguments args(argc, argv, flags, {"--list", "--help"});
-    if (args.has("--help")) {
-        std::cout << usage << lever_flags_usage;
-        return 0;
-    }
-    if (args.has("--list")) {
+    CommandLine app("aobest-bench",
+                    "Plans Q queries of one scene with EST (one nominal particle), B-EST or AO-B-EST, "
+                    "evaluates each plan by Monte-Carlo rollouts on fresh grasps and prints a summary.");
+    std::string scene = "toy-peg";
+    std::string backend = "analytic";
+    std::string eval_backend;
+    std::string scene_file;
+    std::string json_path;
+    QueryOptions options;
+    options.time_s = 10.0;
+    options.rollouts = 200;
+    std::size_t queries = 10;
+    std::uint64_t seed = 1;
+    std::size_t threads = 1;
+    double plan_time_step_s = 0.0;
+    std::vector<double> checkpoints;
+    LeverFlags levers;
+    bool list = false;
+    app.add_option("--scene", scene, "scene to plan; --list shows them")->capture_default_str();
+    app.add_option("--backend", backend, "physics backend")->capture_default_str();
+    app.add_option("--eval-backend", eval_backend,
+                   "evaluate the plans' rollouts on this backend instead (same scene): a plan made in one engine, "
+                   "run in another");
+    app.add_option("--scene-file", scene_file, "plan the scene in a scene file (docs/scene-files.md) instead")
+        ->type_name("PATH");
+    add_choice(app, "--planner", options.planner, planner_names, "est = one nominal particle");
+    add_choice(app, "--config", options.algorithm1, {{"default", false}, {"paper", true}},
+               "paper plans with the paper's Algorithm 1 as written (parents through the cells only, random "
+               "controls only, one expansion at a time)");
+    app.add_option("--particles", options.particles, "particles of B-EST and AO-B-EST")
+        ->type_name("N")
+        ->check(whole_number(1))
+        ->capture_default_str();
+    app.add_option("--plan-time-step", plan_time_step_s,
+                   "integrate planning at S seconds, a whole multiple of the scene's step; the plans are still "
+                   "rolled out at the scene's step (default: the scene file's planner.time_step_s)")
+        ->type_name("S")
+        ->check(positive_number());
+    app.add_option("--time", options.time_s, "wall-clock budget per query in seconds")
+        ->type_name("S")
+        ->check(positive_number())
+        ->capture_default_str();
+    app.add_option("--max-expansions", options.iterations,
+                   "also stop a query after E expansions, whichever budget ends first (0 = time only); with a long "
+                   "--time the trees and plans no longer depend on the machine's speed")
+        ->type_name("E")
+        ->check(whole_number())
+        ->capture_default_str();
+    app.add_option("--queries", queries, "number of queries")->type_name("Q")->check(whole_number(1))->capture_default_str();
+    app.add_option("--rollouts", options.rollouts, "Monte-Carlo rollouts per plan, 0 for none")
+        ->type_name("M")
+        ->check(whole_number())
+        ->capture_default_str();
+    add_choice(app, "--eval-mode", options.semantics, eval_mode_names,
+               "strict fails a rollout the moment it passes the wrench limit (the paper's reading); as-executed "
+               "runs the plan to its end whatever the wrench and records each rollout's peak force and torque; "
+               "both gives both from one run");
+    app.add_option("--seed", seed, "base seed")->type_name("S")->check(whole_number())->capture_default_str();
+    app.add_option("--threads", threads,
+                   "threads of one pool: a batch's expansions with --batch, else each expansion's particles; and "
+                   "the rollouts' particles")
+        ->type_name("T")
+        ->check(whole_number(1, aobest::max_threads))
+        ->capture_default_str();
+    app.add_option("--batch", options.batch_size,
+                   "expansions drawn together and integrated on the threads (1: Algorithm 1 as written; the tree "
+                   "depends on B, not on T)")
+        ->type_name("B")
+        ->check(whole_number(1))
+        ->capture_default_str();
+    add_choice(app, "--tree", options.reuse_tree, {{"reuse", true}, {"restart", false}}, "AO-B-EST between rounds");
+    app.add_option("--cost-at", checkpoints,
+                   "also report, at these times (e.g. 1,10), the share of queries solved and their median best cost")
+        ->type_name("LIST")
+        ->delimiter(',')
+        ->check(positive_number())
+        ->take_all();
+    app.add_option("--json", json_path, "write every query and the summary to FILE")->type_name("FILE");
+    app.add_flag("--list", list, "list scenes and backends");
+    add_lever_flags(app, levers);
+    if (!app.read(argc, argv)) return 0;
+    if (list) {
         for (const auto& e : scene_registry()) std::cout << e.scene << " (backend " << e.backend << ")\n";
         return 0;
     }
-    if (args.has("--json")) require_writable(args.text("--json", ""), "--json");
-    QueryOptions options;
-    options.planner = parse_planner(args.text("--planner", "best"));
-    options.particles = args.count("--particles", 10, 1);
-    options.time_s = args.positive("--time", 10.0);
-    options.iterations = args.count("--max-expansions", 0);
-    options.rollouts = args.count("--rollouts", 200);
-    options.semantics = parse_eval_mode(args.text("--eval-mode", "both"));
-    const LeverFlags levers = parse_lever_flags(args);
+    if (!json_path.empty()) require_writable(json_path, "--json");
     levers.apply_to(options);
     if (options.held_out > 0 && options.planner == PlannerKind::ao_best)
         throw UsageError("--held-out: checks est and best plans; ao-best keeps improving its plan instead");
-    const std::string tree = args.text("--tree", "reuse");
-    if (tree != "reuse" && tree != "restart")
-        throw UsageError("--tree: value '" + tree + "' is not one of reuse, restart");
-    options.reuse_tree = tree == "reuse";
     if (options.shortcut_trials > 0 && options.planner != PlannerKind::ao_best)
         throw UsageError("--shortcut: shortcuts AO-B-EST's solutions between rounds; needs --planner ao-best");
-    const std::size_t queries = args.count("--queries", 10, 1);
-    const std::uint64_t seed = args.count("--seed", 1);
-    const std::size_t threads = args.count("--threads", 1, 1, aobest::max_threads);
-    options.batch_size = args.count("--batch", 1, 1);
-    const std::string config = args.text("--config", "default");
-    if (config != "default" && config != "paper")
-        throw UsageError("--config: value '" + config + "' is not one of default, paper");
-    options.algorithm1 = config == "paper";
     if (options.algorithm1 && options.batch_size > 1)
         throw UsageError("--config paper: plans one expansion at a time; drop --batch");
     options.threads = threads;
-    const std::vector<double> checkpoints = args.positive_list("--cost-at");
-    const std::string scene = args.text("--scene", "toy-peg");
-    const std::string backend = args.text("--backend", "analytic");
 
     RunnerSettings settings = on_threads(threads);
-    settings.plan_time_step_s = args.positive("--plan-time-step", 0.0);
+    settings.plan_time_step_s = plan_time_step_s;
     settings.overrides = levers.overrides;
-    const auto runner = args.has("--scene-file") ? scene_file_runner(args.text("--scene-file", ""), backend, settings)
-                                                 : find_scene(scene, backend, settings);
+    const auto runner = !scene_file.empty() ? scene_file_runner(scene_file, backend, settings)
+                                            : find_scene(scene, backend, settings);
     if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");
-    const std::string eval_backend = args.text("--eval-backend", backend);
+    if (eval_backend.empty()) eval_backend = backend;
     if (eval_backend != backend) {
         RunnerSettings evaluation = settings;
         evaluation.plan_time_step_s = 0.0;
         evaluation.without_contact_spread = true;
-        const auto evaluator = args.has("--scene-file")
-                                   ? scene_file_runner(args.text("--scene-file", ""), eval_backend, evaluation)
-                                   : find_scene(scene, eval_backend, evaluation);
+        const auto evaluator = !scene_file.empty() ? scene_file_runner(scene_file, eval_backend, evaluation)
+                                                   : find_scene(scene, eval_backend, evaluation);
         if (!evaluator)
             throw UsageError("--eval-backend: no scene '" + runner->scene + "' on backend '" + eval_backend + "'");
         options.evaluate_with = evaluator->evaluate;
@@ -234,7 +237,7 @@ int run(int argc, char** argv) {
         std::printf("  at %6.3g s: %5.1f %% solved, median best cost %.4f\n", t, 100.0 * c.solved_fraction,
                     c.median_cost);
     }
-    if (args.has("--json")) write_json(args.text("--json", ""), *runner, settings, eval_backend, options, seed, threads, records, summary, checkpoints);
+    if (!json_path.empty()) write_json(json_path, *runner, settings, eval_backend, options, seed, threads, records, summary, checkpoints);
     return 0;
 }
 

@@ -31,35 +31,6 @@ namespace {
 using namespace aobest::bench;
 using aobest::EvaluationSemantics;
 
-constexpr const char* usage = R"(usage: aobest-campaign CAMPAIGN [options]
-  CAMPAIGN              fig4 | fig5 | fig6 | table1 | fig2
-  --quick               the same campaign, small: minutes on one machine
-  --queries Q           queries per line of the figure (default: the paper's); table1:
-                        solved queries (plans) per line, planning more queries until
-                        each line has them
-  --max-queries M       table1: at most M queries per line (default 8 Q; --quick: 2 Q)
-  --time S              wall-clock budget per query in seconds (default: the paper's, or 420)
-  --iterations I        also stop a query after I expansions (default 0 = time only);
-                        with a large --time the results do not depend on the machine
-  --seed S              base seed (default 1); query q of line g plans with
-                        derive(derive(S, g), q)
-  --workers W           planning threads per rank (default: this machine's cores
-                        shared among the ranks on it)
-  --eval-backend NAME   table1: the engine the plans are rolled out in (default simbody when
-                        built, else bullet)
-  --eval-rollouts LIST  table1: rollouts per plan in that engine, e.g. 5,100 (the default;
-                        --quick: 5); 100 more in the planning engine
-  --out FILE            the JSON file rank 0 writes (default CAMPAIGN.json); each task
-                        is journaled to FILE.journal as it ends (FILE.rankK.journal
-                        under mpirun)
-  --resume              reuse the tasks the journal holds from an earlier run of the same
-                        campaign (same options and number of ranks, but --queries and
-                        --max-queries may grow): a stopped run carries on, a finished
-                        one is extended
-  --help                this text
- departures from the paper on every line but EST's (the baseline), each off by default:
-)";
-
 /// A campaign's groups at full scale and at --quick scale.
 struct Scale {
     bool quick = false;
@@ -209,99 +180,92 @@ std::vector<PlannerTest> planner_tests(const CampaignSpec& c, const CampaignResu
 
 void write_campaign_json(const std::string& path, const CampaignSpec& c, const Scale& scale, const Cluster& cluster,
                          std::size_t workers, const CampaignResults& results) {
-    OutputFile file(path, "--out");
-    JsonWriter json(file.stream());
-    json.begin_object();
-    json.field("campaign", c.name).field("quick", scale.quick).field("backend", c.backend);
-    json.field("time_budget_s", c.time_s).field("iterations", c.iterations);
-    json.field("seed", static_cast<std::size_t>(c.seed));
-    json.field("ranks", cluster.size()).field("workers_per_rank", workers);
-    json.field("hardware_threads", static_cast<std::size_t>(std::thread::hardware_concurrency()));
+    Json doc;
+    doc["campaign"] = c.name;
+    doc["quick"] = scale.quick;
+    doc["backend"] = c.backend;
+    doc["time_budget_s"] = c.time_s;
+    doc["iterations"] = c.iterations;
+    doc["seed"] = c.seed;
+    doc["ranks"] = cluster.size();
+    doc["workers_per_rank"] = workers;
+    doc["hardware_threads"] = std::thread::hardware_concurrency();
     // The departures from the paper every line but EST's planned with.
-    json.key("levers").begin_object();
-    json.key("set").begin_array();
-    for (const auto& [member, text] : c.levers.overrides) json.value(member + "=" + text);
-    json.end_array();
-    json.field("held_out", c.levers.held_out).field("held_out_min_success", c.levers.held_out_min_success);
-    json.field("held_out_z", c.levers.held_out_z).field("shortcut_trials", c.levers.shortcut_trials);
-    json.end_object();
-    json.key("groups").begin_array();
+    Json set = Json::array();
+    for (const auto& [member, text] : c.levers.overrides) set.push_back(member + "=" + text);
+    doc["levers"] = {{"set", set},
+                     {"held_out", c.levers.held_out},
+                     {"held_out_min_success", c.levers.held_out_min_success},
+                     {"held_out_z", c.levers.held_out_z},
+                     {"shortcut_trials", c.levers.shortcut_trials}};
+    doc["groups"] = Json::array();
     for (std::size_t g = 0; g < c.groups.size(); ++g) {
         const GroupSpec& group = c.groups[g];
-        json.begin_object();
-        json.field("scene", group.scene).field("planner", to_string(group.planner));
-        json.field("particles", group.planning_particles());
-        json.key("evaluations").begin_array();
-        for (const auto& e : group.evaluations) json.value(e.name());
-        json.end_array();
-        json.key("queries").begin_array();
+        Json line;
+        line["scene"] = group.scene;
+        line["planner"] = to_string(group.planner);
+        line["particles"] = group.planning_particles();
+        line["evaluations"] = Json::array();
+        for (const auto& e : group.evaluations) line["evaluations"].push_back(e.name());
+        line["queries"] = Json::array();
         for (const auto& r : results[g]) {
-            json.begin_object();
-            write_query_fields(json, r.record);
-            json.field("selected", r.selected);
+            Json q = query_json(r.record);
+            q["selected"] = r.selected;
             // The plan itself, so that it can be replayed or rolled out again.
-            json.key("controls").begin_array();
+            q["controls"] = Json::array();
             for (const auto& u : r.record.controls) {
-                json.begin_array();
-                for (Eigen::Index k = 0; k < u.end_twist.size(); ++k) json.value(u.end_twist[k]);
-                json.value(u.duration_s).end_array();
+                Json segment(std::vector<double>(u.end_twist.begin(), u.end_twist.end()));
+                segment.push_back(u.duration_s);
+                q["controls"].push_back(std::move(segment));
             }
-            json.end_array();
             // Per evaluation: successes under both readings, trials, and
             // the rollouts (record_json.hpp).
-            json.key("successes").begin_array();
-            for (const auto& t : r.evaluations) json.value(t.strict.successes);
-            json.end_array();
-            json.key("successes_as_executed").begin_array();
-            for (const auto& t : r.evaluations) json.value(t.as_executed.successes);
-            json.end_array();
-            json.key("trials").begin_array();
-            for (const auto& t : r.evaluations) json.value(t.strict.trials);
-            json.end_array();
-            json.key("rollouts").begin_array();
-            for (const auto& t : r.evaluations) write_rollouts(json, t.records);
-            json.end_array();
-            json.end_object();
+            for (const char* key : {"successes", "successes_as_executed", "trials", "rollouts"}) q[key] = Json::array();
+            for (const auto& t : r.evaluations) {
+                q["successes"].push_back(t.strict.successes);
+                q["successes_as_executed"].push_back(t.as_executed.successes);
+                q["trials"].push_back(t.strict.trials);
+                q["rollouts"].push_back(rollouts_json(t.records));
+            }
+            line["queries"].push_back(std::move(q));
         }
-        json.end_array();
         const Summary s = summarize(records_of(results, g));
-        json.key("summary").begin_object();
-        json.field("queries", s.queries).field("solve_rate", s.solve_rate);
-        json.field("median_time_to_first_s", s.median_time_to_first_s).field("median_cost", s.median_cost);
-        json.key("success_rate").begin_array();
-        for (std::size_t e = 0; e < group.evaluations.size(); ++e)
-            json.value(rate(evaluation_of(results, g, e, EvaluationSemantics::strict).pooled));
-        json.end_array();
-        json.key("success_rate_as_executed").begin_array();
-        for (std::size_t e = 0; e < group.evaluations.size(); ++e)
-            json.value(rate(evaluation_of(results, g, e, EvaluationSemantics::as_executed).pooled));
-        json.end_array();
-        json.end_object();
-        json.end_object();
-    }
-    json.end_array();
-    if (c.name == "table1") {
-        json.key("tests").begin_array();
-        for (const auto& t : planner_tests(c, results)) {
-            json.begin_object();
-            json.field("scene", c.groups[t.est_group].scene);
-            json.field("evaluation", c.groups[t.est_group].evaluations[t.evaluation].name());
-            json.field("semantics", std::string(to_string(t.reading)));
-            json.field("est_success_rate", rate(t.est.pooled)).field("ao_best_success_rate", rate(t.ao_best.pooled));
-            json.field("est_queries", results[t.est_group].size());
-            json.field("ao_best_queries", results[t.est_group + 1].size());
-            json.field("est_plans", t.est.per_plan.size()).field("ao_best_plans", t.ao_best.per_plan.size());
-            json.field("est_trials", t.est.pooled.trials).field("ao_best_trials", t.ao_best.pooled.trials);
-            json.field("fisher_p", t.fisher_p);
-            json.field("welch_t", t.welch ? t.welch->t : std::numeric_limits<double>::quiet_NaN());
-            json.field("welch_df", t.welch ? t.welch->degrees_of_freedom : std::numeric_limits<double>::quiet_NaN());
-            json.field("welch_p", t.welch ? t.welch->p_value : std::numeric_limits<double>::quiet_NaN());
-            json.end_object();
+        Json strict = Json::array();
+        Json executed = Json::array();
+        for (std::size_t e = 0; e < group.evaluations.size(); ++e) {
+            strict.push_back(rate(evaluation_of(results, g, e, EvaluationSemantics::strict).pooled));
+            executed.push_back(rate(evaluation_of(results, g, e, EvaluationSemantics::as_executed).pooled));
         }
-        json.end_array();
+        line["summary"] = {{"queries", s.queries},
+                           {"solve_rate", s.solve_rate},
+                           {"median_time_to_first_s", s.median_time_to_first_s},
+                           {"median_cost", s.median_cost},
+                           {"success_rate", strict},
+                           {"success_rate_as_executed", executed}};
+        doc["groups"].push_back(std::move(line));
     }
-    json.end_object();
-    file.commit();
+    if (c.name == "table1") {
+        doc["tests"] = Json::array();
+        for (const auto& t : planner_tests(c, results)) {
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            doc["tests"].push_back({{"scene", c.groups[t.est_group].scene},
+                                    {"evaluation", c.groups[t.est_group].evaluations[t.evaluation].name()},
+                                    {"semantics", to_string(t.reading)},
+                                    {"est_success_rate", rate(t.est.pooled)},
+                                    {"ao_best_success_rate", rate(t.ao_best.pooled)},
+                                    {"est_queries", results[t.est_group].size()},
+                                    {"ao_best_queries", results[t.est_group + 1].size()},
+                                    {"est_plans", t.est.per_plan.size()},
+                                    {"ao_best_plans", t.ao_best.per_plan.size()},
+                                    {"est_trials", t.est.pooled.trials},
+                                    {"ao_best_trials", t.ao_best.pooled.trials},
+                                    {"fisher_p", t.fisher_p},
+                                    {"welch_t", t.welch ? t.welch->t : nan},
+                                    {"welch_df", t.welch ? t.welch->degrees_of_freedom : nan},
+                                    {"welch_p", t.welch ? t.welch->p_value : nan}});
+        }
+    }
+    write_json_file(path, "--out", doc);
 }
 
 void print_summary(const CampaignSpec& c, const CampaignResults& results) {
@@ -345,48 +309,86 @@ void write_trajectory(const std::string& path, double time_s, std::size_t iterat
                 record.solved ? "solved" : "not solved", record.iterations, record.cost, record.controls.size());
     if (!record.solved) throw UsageError("fig2: no plan within the budget; give more --time");
     const auto beliefs = runner->knots(record.controls, options.particles, query_seed, false);
-    OutputFile file(path, "--out");
-    JsonWriter json(file.stream());
-    json.begin_object();
-    json.field("campaign", "trajectory").field("scene", "peg-3d").field("planner", "ao-best");
-    json.field("particles", options.particles).field("cost", record.cost);
-    json.key("knots").begin_array();
+    Json doc = {{"campaign", "trajectory"},
+                {"scene", "peg-3d"},
+                {"planner", "ao-best"},
+                {"particles", options.particles},
+                {"cost", record.cost},
+                {"knots", Json::array()}};
     for (const auto& b : beliefs) {
-        json.begin_object();
-        json.field("time_s", b.time_s);
         const auto& sp = b.set_point.pose;
-        json.key("set_point").begin_array().value(sp.position.x()).value(sp.position.z()).end_array();
-        json.key("particles").begin_array();
-        for (const auto& p : b.particles)
-            json.begin_array().value(p.pose.position.x()).value(p.pose.position.z()).value(p.alive).end_array();
-        json.end_array();
-        json.end_object();
+        Json particles = Json::array();
+        for (const auto& p : b.particles) particles.push_back({p.pose.position.x(), p.pose.position.z(), p.alive});
+        doc["knots"].push_back(
+            {{"time_s", b.time_s}, {"set_point", {sp.position.x(), sp.position.z()}}, {"particles", particles}});
     }
-    json.end_array();
-    json.end_object();
-    file.commit();
+    write_json_file(path, "--out", doc);
     std::printf("wrote %s\n", path.c_str());
 }
 
 int run(int argc, char** argv, const Cluster& cluster) {
-    if (argc < 2 || std::string(argv[1]) == "--help") {
-        if (cluster.root()) std::cout << usage << lever_flags_usage;
-        return argc < 2 ? 2 : 0;
-    }
-    const std::string which = argv[1];
-    std::vector<std::string> flags{"--queries", "--max-queries", "--time", "--iterations", "--seed",
-                                   "--workers", "--eval-backend", "--eval-rollouts", "--out"};
-    flags.insert(flags.end(), lever_flag_names.begin(), lever_flag_names.end());
-    const Arguments args(argc - 1, argv + 1, flags, {"--quick", "--resume", "--help"});
-    if (args.has("--help")) {
-        if (cluster.root()) std::cout << usage << lever_flags_usage;
-        return 0;
-    }
+    CommandLine app("aobest-campaign",
+                    "Runs one of the paper's experiments: its planning queries spread over the workers (and the "
+                    "ranks of mpirun), each task journaled as it ends, the results written as one JSON file.");
+    std::string which;
     Scale scale;
-    scale.quick = args.has("--quick");
-    scale.queries = args.count("--queries", 0);
-    scale.max_queries = args.count("--max-queries", 0);
-    const std::string out = args.text("--out", which + ".json");
+    double time_s = 0.0;
+    std::size_t iterations = 0;
+    std::uint64_t seed = 1;
+    std::size_t workers = cluster.local_workers();
+    std::string eval_backend = default_eval_backend();
+    std::vector<std::size_t> eval_rollouts;
+    std::string out;
+    bool resume = false;
+    LeverFlags levers;
+    app.add_option("CAMPAIGN", which, "the experiment")->check(one_of({"fig4", "fig5", "fig6", "table1", "fig2"}))->required();
+    app.add_flag("--quick", scale.quick, "the same campaign, small: minutes on one machine");
+    app.add_option("--queries", scale.queries,
+                   "queries per line of the figure (default: the paper's); table1: solved queries (plans) per line, "
+                   "planning more queries until each line has them")
+        ->type_name("Q")
+        ->check(whole_number());
+    app.add_option("--max-queries", scale.max_queries, "table1: at most M queries per line (default 8 Q; --quick: 2 Q)")
+        ->type_name("M")
+        ->check(whole_number());
+    app.add_option("--time", time_s, "wall-clock budget per query in seconds (default: the paper's, or 420)")
+        ->type_name("S")
+        ->check(positive_number());
+    app.add_option("--iterations", iterations,
+                   "also stop a query after I expansions (0 = time only); with a large --time the results do not "
+                   "depend on the machine")
+        ->type_name("I")
+        ->check(whole_number());
+    app.add_option("--seed", seed, "base seed; query q of line g plans with derive(derive(S, g), q)")
+        ->type_name("S")
+        ->check(whole_number())
+        ->capture_default_str();
+    app.add_option("--workers", workers, "planning threads per rank (default: this machine's cores shared among "
+                                         "the ranks on it)")
+        ->type_name("W")
+        ->check(whole_number(1, aobest::max_threads));
+    app.add_option("--eval-backend", eval_backend, "table1: the engine the plans are rolled out in")
+        ->type_name("NAME")
+        ->capture_default_str();
+    app.add_option("--eval-rollouts", eval_rollouts,
+                   "table1: rollouts per plan in that engine, e.g. 5,100 (the default; --quick: 5); 100 more in "
+                   "the planning engine")
+        ->type_name("LIST")
+        ->delimiter(',')
+        ->check(whole_number(1))
+        ->take_all();
+    app.add_option("--out", out,
+                   "the JSON file rank 0 writes (default CAMPAIGN.json); each task is journaled to FILE.journal as "
+                   "it ends (FILE.rankK.journal under mpirun)")
+        ->type_name("FILE");
+    app.add_flag("--resume", resume,
+                 "reuse the tasks the journal holds from an earlier run of the same campaign (same options and "
+                 "number of ranks, but --queries and --max-queries may grow): a stopped run carries on, a "
+                 "finished one is extended");
+    add_lever_flags(app, levers);
+    app.footer("The departures apply to every line but EST's (the baseline).");
+    if (!app.read(argc, argv, cluster.root())) return 0;
+    if (out.empty()) out = which + ".json";
     if (cluster.root()) require_writable(out, "--out");
     CampaignSpec campaign;
     if (which == "fig4" || which == "fig5") {
@@ -394,27 +396,20 @@ int run(int argc, char** argv, const Cluster& cluster) {
     } else if (which == "fig6") {
         campaign = particles_campaign(scale);
     } else if (which == "table1") {
-        std::vector<std::size_t> eval_rollouts;
-        for (const double n : args.positive_list("--eval-rollouts")) {
-            if (n != std::floor(n)) throw UsageError("--eval-rollouts: value " + aobest::detail::describe(n) + " is not a whole number");
-            eval_rollouts.push_back(static_cast<std::size_t>(n));
-        }
         if (eval_rollouts.empty()) eval_rollouts = scale.quick ? std::vector<std::size_t>{5} : std::vector<std::size_t>{5, 100};
-        campaign = table_campaign(scale, args.text("--eval-backend", default_eval_backend()), eval_rollouts);
+        campaign = table_campaign(scale, eval_backend, eval_rollouts);
     } else if (which == "fig2") {
         // Quick: an expansion budget with time to spare, so that a loaded
         // machine (CI) still gets the same plan.
         if (cluster.root())
-            write_trajectory(out, args.positive("--time", scale.quick ? 120.0 : 60.0),
-                             args.count("--iterations", scale.quick ? 3000 : 0), args.count("--seed", 1));
+            write_trajectory(out, time_s > 0.0 ? time_s : (scale.quick ? 120.0 : 60.0),
+                             app.count("--iterations") > 0 ? iterations : (scale.quick ? 3000 : 0), seed);
         return 0;
-    } else {
-        throw UsageError("campaign '" + which + "' is not one of fig4, fig5, fig6, table1, fig2");
     }
-    campaign.time_s = args.positive("--time", campaign.time_s);
-    campaign.iterations = args.count("--iterations", 0);
-    campaign.seed = args.count("--seed", 1);
-    campaign.levers = parse_lever_flags(args);
+    if (time_s > 0.0) campaign.time_s = time_s;
+    campaign.iterations = iterations;
+    campaign.seed = seed;
+    campaign.levers = levers;
     const auto has_lines_of = [&](PlannerKind kind) {
         return std::any_of(campaign.groups.begin(), campaign.groups.end(),
                            [&](const GroupSpec& g) { return g.planner == kind; });
@@ -423,7 +418,6 @@ int run(int argc, char** argv, const Cluster& cluster) {
         throw UsageError("--held-out: checks B-EST lines, and campaign " + which + " has none");
     if (campaign.levers.shortcut_trials > 0 && !has_lines_of(PlannerKind::ao_best))
         throw UsageError("--shortcut: shortcuts AO-B-EST lines, and campaign " + which + " has none");
-    const std::size_t workers = args.count("--workers", cluster.local_workers(), 1, aobest::max_threads);
     // Checked in the registry: no engine is built before the workers build theirs.
     for (const auto& group : campaign.groups) {
         if (registered(group.scene, campaign.backend) == nullptr)
@@ -434,7 +428,7 @@ int run(int argc, char** argv, const Cluster& cluster) {
     }
 
     Journal journal(out + (cluster.size() == 1 ? "" : ".rank" + std::to_string(cluster.rank())) + ".journal",
-                    describe(campaign, cluster.size()), args.has("--resume"));
+                    describe(campaign, cluster.size()), resume);
     if (journal.resumed() > 0)
         std::fprintf(stderr, "[rank %zu] resuming %zu finished task(s) from %s\n", cluster.rank(), journal.resumed(),
                      journal.path().c_str());

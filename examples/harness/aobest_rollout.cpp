@@ -28,21 +28,6 @@ namespace {
 using namespace aobest;
 using namespace aobest::bench;
 
-constexpr const char* usage =
-    R"(usage: aobest-rollout CAMPAIGN.json[.gz] --line SCENE/PLANNER[/N] [options]
-  --line SCENE/PLANNER[/N]  the line whose plans to roll out, e.g. peg-5d/ao-best (N: its
-                        particles, where the file has the line for several)
-  --evaluation NAME     one of the line's stored evaluations, e.g. simbody-100 (default: the
-                        first): its backend, rollout count and grasps; its stored counts are
-                        printed beside the new ones
-  --backend NAME        roll out on this backend instead
-  --rollouts M          rollouts per plan instead
-  --set MEMBER=JSON     replace a member of the scene file the rollouts run (repeatable),
-                        on top of the campaign's own --set for lines other than EST's
-  --threads T           threads of the rollouts (default: this machine's cores)
-  --help                this text
-)";
-
 // The whole file, gzip-compressed or not (zlib reads both).
 std::string read_text(const std::string& path) {
     gzFile in = gzopen(path.c_str(), "rb");
@@ -101,17 +86,36 @@ std::vector<SetPointRamp> controls_of(const json::Value& query, const std::strin
 }
 
 int run(int argc, char** argv) {
-    if (argc < 2 || std::string(argv[1]) == "--help") {
-        std::fputs(usage, stdout);
-        return argc < 2 ? 2 : 0;
-    }
-    const std::string path = argv[1];
-    const Arguments args(argc - 1, argv + 1, {"--line", "--evaluation", "--backend", "--rollouts", "--set", "--threads"},
-                         {"--help"});
-    if (!args.has("--line")) throw UsageError("--line: missing (e.g. --line peg-5d/ao-best)");
-    const std::string line = args.text("--line", "");
-    const std::vector<std::pair<std::string, std::string>> extra = parse_set_flags(args);
-    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1, max_threads);
+    CommandLine app("aobest-rollout",
+                    "Rolls out again the plans an aobest-campaign file stores for one of its lines: as stored "
+                    "(the same engine, rollouts and grasps: a check of the replay) or changed.");
+    std::string path;
+    std::string line;
+    std::string evaluation;
+    std::string backend;
+    std::size_t rollouts = 0;
+    std::vector<std::pair<std::string, std::string>> extra;
+    std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
+    app.add_option("CAMPAIGN.json[.gz]", path, "a campaign's JSON file, gzip-compressed or not")->required();
+    app.add_option("--line", line,
+                   "the line whose plans to roll out, e.g. peg-5d/ao-best (N: its particles, where the file has "
+                   "the line for several)")
+        ->type_name("SCENE/PLANNER[/N]")
+        ->required();
+    app.add_option("--evaluation", evaluation,
+                   "one of the line's stored evaluations, e.g. simbody-100 (default: the first): its backend, "
+                   "rollout count and grasps; its stored counts are printed beside the new ones")
+        ->type_name("NAME");
+    app.add_option("--backend", backend, "roll out on this backend instead")->type_name("NAME");
+    app.add_option("--rollouts", rollouts, "rollouts per plan instead")->type_name("M")->check(whole_number(1));
+    add_set_flag(app, extra,
+                 "replace a member of the scene file the rollouts run (repeatable), on top of the campaign's own "
+                 "--set for lines other than EST's");
+    app.add_option("--threads", threads, "threads of the rollouts")
+        ->type_name("T")
+        ->check(whole_number(1, max_threads))
+        ->capture_default_str();
+    if (!app.read(argc, argv)) return 0;
 
     const json::Value doc = json::parse(read_text(path), path);
     const json::Array& groups = array(doc, "groups", "the file");
@@ -129,12 +133,12 @@ int run(int argc, char** argv) {
 
     const json::Array& evaluations = array(group, "evaluations", line);
     std::size_t e = 0;
-    if (args.has("--evaluation")) {
-        const std::string wanted = args.text("--evaluation", "");
+    if (!evaluation.empty()) {
         while (e < evaluations.size() &&
-               !(evaluations[e].is_string() && std::get<std::string>(evaluations[e].data) == wanted))
+               !(evaluations[e].is_string() && std::get<std::string>(evaluations[e].data) == evaluation))
             ++e;
-        if (e == evaluations.size()) throw UsageError("--evaluation: value '" + wanted + "' is not an evaluation of " + line);
+        if (e == evaluations.size())
+            throw UsageError("--evaluation: value '" + evaluation + "' is not an evaluation of " + line);
     }
     if (evaluations.empty() || !evaluations[e].is_string()) throw UsageError("campaign file: " + line + " has no evaluation");
     // Named as EvaluationSpec::name() writes it: BACKEND-ROLLOUTS.
@@ -142,8 +146,8 @@ int run(int argc, char** argv) {
     const auto dash = stored_name.rfind('-');
     const std::string stored_backend = stored_name.substr(0, dash);
     const std::size_t stored_rollouts = std::stoul(stored_name.substr(dash + 1));
-    const std::string backend = args.text("--backend", stored_backend);
-    const std::size_t rollouts = args.count("--rollouts", stored_rollouts, 1);
+    if (backend.empty()) backend = stored_backend;
+    if (rollouts == 0) rollouts = stored_rollouts;
 
     // The scene as the campaign rolled its plans out (campaign.hpp's
     // RunnerCache), then the user's changes.

@@ -1,17 +1,24 @@
 #pragma once
-// Command-line parsing for the example programs: `--name value` pairs, each
-// flag's value checked as it is read; errors name the flag and the value.
+// The harness programs' command lines, declared with CLI11: one declaration
+// per flag gives its parsing, its check and its line of --help. The checks
+// below read the text as written, because CLI11 2.1's own conversions wrap
+// "-5" into an unsigned, saturate an overflow and accept "nan"; every error
+// names the flag and the value.
 
 #include <aobest/errors.hpp>
 
+#include <CLI/CLI.hpp>
+
 #include <charconv>
-#include <cstdio>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <iostream>
 #include <limits>
-#include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
-#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace aobest::bench {
@@ -21,89 +28,152 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-class Arguments {
+/// A whole number in [min, max], as written: no sign, fraction or exponent.
+[[nodiscard]] inline CLI::Validator whole_number(std::uint64_t min = 0,
+                                                 std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) {
+    std::string range = ">= " + std::to_string(min);
+    if (max != std::numeric_limits<std::uint64_t>::max()) range = "in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    return {[min, max](std::string& s) -> std::string {
+                std::uint64_t v = 0;
+                const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+                if (ec == std::errc::result_out_of_range)
+                    return "value '" + s + "' must be at most " + std::to_string(max);
+                if (ec != std::errc{} || end != s.data() + s.size()) return "value '" + s + "' is not a whole number";
+                if (v < min) return "value '" + s + "' must be at least " + std::to_string(min);
+                if (v > max) return "value '" + s + "' must be at most " + std::to_string(max);
+                return {};
+            },
+            range, "whole_number"};
+}
+
+/// A positive finite number.
+[[nodiscard]] inline CLI::Validator positive_number() {
+    return {[](std::string& s) -> std::string {
+                double v = 0.0;
+                const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+                if (ec != std::errc{} || end != s.data() + s.size()) return "value '" + s + "' is not a number";
+                if (!(v > 0.0) || !std::isfinite(v)) return "value '" + s + "' must be a positive finite number";
+                return {};
+            },
+            "> 0", "positive_number"};
+}
+
+/// A number in (0, 1], or in (0, 1) with `below_one`.
+[[nodiscard]] inline CLI::Validator fraction(bool below_one = false) {
+    return CLI::Validator(
+        [below_one](std::string& s) -> std::string {
+            double v = 0.0;
+            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+            if (ec != std::errc{} || end != s.data() + s.size()) return "value '" + s + "' is not a number";
+            if (!(v > 0.0) || (below_one ? !(v < 1.0) : !(v <= 1.0)))
+                return "value '" + s + "' must lie in " + (below_one ? "(0, 1)" : "(0, 1]");
+            return {};
+        },
+        below_one ? "in (0, 1)" : "in (0, 1]", "fraction");
+}
+
+/// One of `names`, exactly.
+[[nodiscard]] inline CLI::Validator one_of(std::vector<std::string> names) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    return {[names, list](std::string& s) -> std::string {
+                for (const auto& n : names)
+                    if (s == n) return {};
+                return "value '" + s + "' is not one of " + list;
+            },
+            "{" + list + "}", "one_of"};
+}
+
+/// A flag whose value is one of the names in `choices`, read into `target`
+/// as the value beside that name; the default shown is `target`'s name.
+template <class T>
+CLI::Option* add_choice(CLI::App& app, const std::string& flag, T& target,
+                        std::vector<std::pair<std::string, T>> choices, const std::string& description) {
+    std::vector<std::string> names;
+    std::string current;
+    for (const auto& [name, value] : choices) {
+        names.push_back(name);
+        if (value == target) current = name;
+    }
+    return app
+        .add_option_function<std::string>(
+            flag,
+            [&target, choices](const std::string& written) {
+                for (const auto& [name, value] : choices)
+                    if (name == written) target = value;
+            },
+            description)
+        ->check(one_of(names))
+        ->default_str(current);
+}
+
+/// --help with each description wrapped to the width of a terminal, beside
+/// its flag (CLI11 2.1 prints a description as one line, however long).
+class WrappingFormatter : public CLI::Formatter {
 public:
-    /// `flags` lists the accepted flags that take a value; `switches` those that do not.
-    Arguments(int argc, char** argv, const std::vector<std::string>& flags, const std::vector<std::string>& switches) {
-        for (int i = 1; i < argc; ++i) {
-            const std::string arg = argv[i];
-            if (contains(switches, arg)) {
-                values_[arg] = "";
-                continue;
-            }
-            if (!contains(flags, arg)) throw UsageError("unknown option '" + arg + "' (see --help)");
-            if (i + 1 >= argc) throw UsageError(arg + ": missing value");
-            values_[arg] = argv[++i];
-            every_[arg].push_back(values_[arg]);
-        }
+    static constexpr std::size_t line_width = 100;
+
+    std::string make_option_desc(const CLI::Option* option) const override {
+        return wrap(CLI::Formatter::make_option_desc(option), line_width - get_column_width());
     }
-
-    [[nodiscard]] bool has(const std::string& flag) const { return values_.count(flag) > 0; }
-
-    /// Every value a repeatable flag was given, in order (`text` gives the last).
-    [[nodiscard]] std::vector<std::string> all(const std::string& flag) const {
-        const auto it = every_.find(flag);
-        return it == every_.end() ? std::vector<std::string>{} : it->second;
-    }
-
-    [[nodiscard]] std::string text(const std::string& flag, const std::string& fallback) const {
-        const auto it = values_.find(flag);
-        return it == values_.end() ? fallback : it->second;
-    }
-
-    [[nodiscard]] std::uint64_t count(const std::string& flag, std::uint64_t fallback, std::uint64_t min = 0,
-                                      std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) const {
-        const auto it = values_.find(flag);
-        if (it == values_.end()) return fallback;
-        std::uint64_t v = 0;
-        const auto& s = it->second;
-        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (ec != std::errc{} || end != s.data() + s.size())
-            throw UsageError(flag + ": value '" + s + "' is not a whole number");
-        if (v < min) throw UsageError(flag + ": value '" + s + "' must be at least " + std::to_string(min));
-        if (v > max) throw UsageError(flag + ": value '" + s + "' must be at most " + std::to_string(max));
-        return v;
-    }
-
-    [[nodiscard]] double positive(const std::string& flag, double fallback) const {
-        const auto it = values_.find(flag);
-        if (it == values_.end()) return fallback;
-        return parse_positive(flag, it->second);
-    }
-
-    /// A comma-separated list of positive numbers.
-    [[nodiscard]] std::vector<double> positive_list(const std::string& flag) const {
-        std::vector<double> out;
-        const auto it = values_.find(flag);
-        if (it == values_.end()) return out;
-        std::string_view rest = it->second;
-        while (!rest.empty()) {
-            const auto comma = rest.find(',');
-            out.push_back(parse_positive(flag, std::string(rest.substr(0, comma))));
-            rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-        }
-        return out;
+    std::string make_description(const CLI::App* app) const override {
+        return wrap(app->get_description(), line_width) + "\n\n";
     }
 
 private:
-    static bool contains(const std::vector<std::string>& list, const std::string& s) {
-        for (const auto& x : list)
-            if (x == s) return true;
-        return false;
+    // Breaks `text` at spaces into lines of at most `width` characters.
+    static std::string wrap(const std::string& text, std::size_t width) {
+        std::string out;
+        std::size_t line = 0;
+        std::size_t start = 0;
+        while (start < text.size()) {
+            std::size_t end = text.find(' ', start);
+            if (end == std::string::npos) end = text.size();
+            const std::string word = text.substr(start, end - start);
+            if (line > 0 && line + 1 + word.size() > width) {
+                out += '\n';
+                line = 0;
+            } else if (line > 0) {
+                out += ' ';
+                ++line;
+            }
+            out += word;
+            line += word.size();
+            start = end + 1;
+        }
+        return out;
+    }
+};
+
+/// A program's command line: --help, and the policy every flag shares (the
+/// last of a repeated flag wins; lists are declared with `take_all`).
+class CommandLine : public CLI::App {
+public:
+    CommandLine(const std::string& program, const std::string& description) : CLI::App(description, program) {
+        option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+        formatter(std::make_shared<WrappingFormatter>());
+        get_formatter()->column_width(34);
     }
 
-    static double parse_positive(const std::string& flag, const std::string& s) {
-        double v = 0.0;
-        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (ec != std::errc{} || end != s.data() + s.size())
-            throw UsageError(flag + ": value '" + s + "' is not a number");
-        if (!(v > 0.0) || v == std::numeric_limits<double>::infinity())
-            throw UsageError(flag + ": value '" + s + "' must be a positive finite number");
-        return v;
+    /// Parses `argv` into the declarations. Returns false when --help was
+    /// asked for, after printing the help to standard output if
+    /// `print_help`. A parse error becomes a UsageError that names the flag
+    /// and the value.
+    bool read(int argc, char** argv, bool print_help = true) {
+        try {
+            parse(argc, argv);
+            return true;
+        } catch (const CLI::CallForHelp&) {
+            if (print_help) std::cout << help();
+            return false;
+        } catch (const CLI::ExtrasError&) {
+            std::string extras;
+            for (const auto& a : remaining()) extras += (extras.empty() ? "'" : " '") + a + "'";
+            throw UsageError("unknown option or extra argument " + extras + " (see --help)");
+        } catch (const CLI::ParseError& e) {
+            throw UsageError(std::string(e.what()) + " (see --help)");
+        }
     }
-
-    std::map<std::string, std::string> values_;
-    std::map<std::string, std::vector<std::string>> every_;
 };
 
 /// Runs a program's body, turning usage errors and refused input into a

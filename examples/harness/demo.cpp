@@ -37,19 +37,42 @@ struct Row {
 };
 
 int run(int argc, char** argv) {
-    const Arguments args(argc, argv,
-                         {"--scene", "--backend", "--queries", "--time", "--rollouts", "--seed", "--threads", "--rate",
-                          "--out"},
-                         {});
-    const std::string scene = args.text("--scene", default_scene);
-    const std::string backend = args.text("--backend", default_backend);
-    const std::size_t queries = args.count("--queries", 3, 1);
-    const double time_s = args.positive("--time", 20.0);
-    const std::size_t rollouts = args.count("--rollouts", 200, 1);
-    const std::uint64_t seed = args.count("--seed", 1);
-    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1, max_threads);
-    const double rate = args.positive("--rate", 200.0);
-    const std::string prefix = args.text("--out", scene + "-demo");
+    CommandLine app("aobest-demo",
+                    "Plans a scene with standard EST (one nominal particle) and with AO-B-EST (N = 10), "
+                    "evaluates every plan on fresh grasps, prints a table, and writes the most robust AO-B-EST "
+                    "plan as a set-point trajectory (PREFIX.csv, PREFIX.json).");
+    std::string scene = default_scene;
+    std::string backend = default_backend;
+    std::size_t queries = 3;
+    double time_s = 20.0;
+    std::size_t rollouts = 200;
+    std::uint64_t seed = 1;
+    std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
+    double rate = 200.0;
+    std::string prefix;
+    app.add_option("--scene", scene, "a shipped scene (aobest-bench --list)")->capture_default_str();
+    app.add_option("--backend", backend, "physics backend")->capture_default_str();
+    app.add_option("--queries", queries, "queries per planner")->type_name("Q")->check(whole_number(1))->capture_default_str();
+    app.add_option("--time", time_s, "planning budget per query in seconds")
+        ->type_name("S")
+        ->check(positive_number())
+        ->capture_default_str();
+    app.add_option("--rollouts", rollouts, "Monte-Carlo rollouts per plan")
+        ->type_name("M")
+        ->check(whole_number(1))
+        ->capture_default_str();
+    app.add_option("--seed", seed, "base seed")->type_name("S")->check(whole_number())->capture_default_str();
+    app.add_option("--threads", threads, "threads of each expansion's particles and of the rollouts")
+        ->type_name("T")
+        ->check(whole_number(1, max_threads))
+        ->capture_default_str();
+    app.add_option("--rate", rate, "command rate of the written trajectory in Hz")
+        ->type_name("HZ")
+        ->check(positive_number())
+        ->capture_default_str();
+    app.add_option("--out", prefix, "write PREFIX.csv and PREFIX.json (default: SCENE-demo)")->type_name("PREFIX");
+    if (!app.read(argc, argv)) return 0;
+    if (prefix.empty()) prefix = scene + "-demo";
     require_writable_prefix(prefix);
 
     const auto runner = find_scene(scene, backend, on_threads(threads));

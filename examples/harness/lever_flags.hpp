@@ -16,33 +16,12 @@
 
 namespace aobest::bench {
 
-constexpr const char* lever_flags_usage =
-    R"(  --set MEMBER=JSON     replace a member of the scene file before it is read, e.g.
-                        --set planner.goal_bias=0.3 --set cells.spread_m=0.001 (repeatable)
-  --held-out M          est and best (a campaign: its B-EST lines): check each solution on M
-                        held-out grasps and restart the tree until one reaches --held-out-min;
-                        when time runs out, return the best checked (a departure from the
-                        paper; default 0 = off)
-  --held-out-min S      held-out success to accept, in (0, 1] (default 0.96)
-  --held-out-confidence C
-                        accept when the one-sided Wilson lower bound at confidence C, in
-                        (0, 1), of the held-out rate reaches --held-out-min, instead of the
-                        rate itself (default: the rate)
-  --shortcut K          ao-best (a campaign: its AO-B-EST lines): K shortcut attempts on each
-                        solution before the next round (straightened runs of segments, replayed
-                        under isValid; a departure from the paper; default 0 = off)
-)";
-
-/// The flags `parse_lever_flags` reads.
-inline const std::vector<std::string> lever_flag_names{"--set", "--held-out", "--held-out-min",
-                                                       "--held-out-confidence", "--shortcut"};
-
 struct LeverFlags {
     /// scene-file members to replace, as (dotted path, JSON text)
     std::vector<std::pair<std::string, std::string>> overrides;
     std::size_t held_out = 0;             ///< QueryOptions::held_out
     double held_out_min_success = 0.96;   ///< QueryOptions::held_out_min_success
-    double held_out_z = 0.0;              ///< QueryOptions::held_out_z
+    double held_out_z = 0.0;              ///< QueryOptions::held_out_z (from --held-out-confidence)
     std::size_t shortcut_trials = 0;      ///< QueryOptions::shortcut_trials
 
     /// Puts the held-out check and the shortcuts into `options`.
@@ -63,30 +42,56 @@ struct LeverFlags {
     return {assignment.substr(0, equals), assignment.substr(equals + 1)};
 }
 
-/// The `--set MEMBER=JSON` flags, in order.
-[[nodiscard]] inline std::vector<std::pair<std::string, std::string>> parse_set_flags(const Arguments& args) {
-    std::vector<std::pair<std::string, std::string>> overrides;
-    for (const std::string& assignment : args.all("--set")) overrides.push_back(parse_assignment(assignment));
-    return overrides;
+/// The `--set MEMBER=JSON` flag (repeatable) into `overrides`, each value
+/// checked as it is read.
+inline CLI::Option* add_set_flag(CLI::App& app, std::vector<std::pair<std::string, std::string>>& overrides,
+                                 const std::string& description) {
+    return app
+        .add_option_function<std::vector<std::string>>(
+            "--set",
+            [&overrides](const std::vector<std::string>& assignments) {
+                for (const std::string& a : assignments) overrides.push_back(parse_assignment(a));
+            },
+            description)
+        ->type_name("MEMBER=JSON")
+        ->take_all();
 }
 
-[[nodiscard]] inline LeverFlags parse_lever_flags(const Arguments& args) {
-    LeverFlags flags;
-    flags.overrides = parse_set_flags(args);
-    flags.held_out = args.count("--held-out", 0);
-    flags.held_out_min_success = args.positive("--held-out-min", 0.96);
-    if (!(flags.held_out_min_success <= 1.0))
-        throw UsageError("--held-out-min: value " + args.text("--held-out-min", "") + " must lie in (0, 1]");
-    if (args.has("--held-out-confidence")) {
-        const double confidence = args.positive("--held-out-confidence", 0.95);
-        if (!(confidence < 1.0))
-            throw UsageError("--held-out-confidence: value " + args.text("--held-out-confidence", "") +
-                             " must lie in (0, 1)");
-        if (flags.held_out == 0) throw UsageError("--held-out-confidence: needs --held-out M");
-        flags.held_out_z = normal_quantile(confidence);
-    }
-    flags.shortcut_trials = args.count("--shortcut", 0);
-    return flags;
+/// The departures' flags, read into `flags`.
+inline void add_lever_flags(CLI::App& app, LeverFlags& flags) {
+    const std::string group = "Departures from the paper (each off by default)";
+    add_set_flag(app, flags.overrides,
+                 "replace a member of the scene file before it is read, e.g. --set planner.goal_bias=0.3 "
+                 "--set cells.spread_m=0.001 (repeatable)")
+        ->group(group);
+    auto* held_out = app.add_option("--held-out", flags.held_out,
+                                    "est and best (a campaign: its B-EST lines): check each solution on M held-out "
+                                    "grasps and restart the tree until one reaches --held-out-min; when time runs "
+                                    "out, return the best checked (0 = off)")
+                         ->type_name("M")
+                         ->check(whole_number())
+                         ->capture_default_str()
+                         ->group(group);
+    app.add_option("--held-out-min", flags.held_out_min_success, "held-out success to accept")
+        ->type_name("S")
+        ->check(fraction())
+        ->capture_default_str()
+        ->group(group);
+    app.add_option_function<double>(
+           "--held-out-confidence", [&flags](double confidence) { flags.held_out_z = normal_quantile(confidence); },
+           "accept when the one-sided Wilson lower bound at confidence C of the held-out rate reaches "
+                   "--held-out-min, instead of the rate itself (default: the rate)")
+        ->type_name("C")
+        ->check(fraction(true))
+        ->needs(held_out)
+        ->group(group);
+    app.add_option("--shortcut", flags.shortcut_trials,
+                   "ao-best (a campaign: its AO-B-EST lines): K shortcut attempts on each solution before the "
+                   "next round (straightened runs of segments, replayed under isValid; 0 = off)")
+        ->type_name("K")
+        ->check(whole_number())
+        ->capture_default_str()
+        ->group(group);
 }
 
 }  // namespace aobest::bench

@@ -230,12 +230,25 @@ void print(const char* backend, const char* scene, std::size_t n, const Figures&
 }
 
 int run(int argc, char** argv) {
-    const Arguments args(argc, argv, {"--seconds", "--repeats"}, {"--memory"});
-    const double seconds = args.positive("--seconds", 3.0);
-    const std::size_t repeats = args.count("--repeats", 3, 1);
+    CommandLine app("aobest-physics-bench",
+                    "Physics steps per second of each backend, free and in contact, expansions per second, the "
+                    "threads' speed-up and what abandoning a doomed expansion saves; --memory: heap per tree node.");
+    double seconds = 3.0;
+    std::size_t repeats = 3;
+    bool memory = false;
+    app.add_option("--seconds", seconds, "measuring time of each figure")
+        ->type_name("S")
+        ->check(positive_number())
+        ->capture_default_str();
+    app.add_option("--repeats", repeats, "repeats of each figure (the median is printed)")
+        ->type_name("R")
+        ->check(whole_number(1))
+        ->capture_default_str();
+    app.add_flag("--memory", memory, "only the heap per tree node");
+    if (!app.read(argc, argv)) return 0;
     const analytic::ToyPeg toy = analytic::toy_peg();
     [[maybe_unused]] const SceneFile peg = load_scene_file(shipped_scene("peg-3d"));
-    if (args.has("--memory")) {  // only the heap per tree node
+    if (memory) {
         memory_per_node("analytic", analytic::PlanarBoxEngine(toy.scene), toy.task, 6000);
 #ifdef AOBEST_BENCH_WITH_BULLET
         memory_per_node("bullet", bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 4000);

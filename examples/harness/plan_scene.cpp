@@ -20,30 +20,53 @@ using namespace aobest;
 using namespace aobest::bench;
 
 int run(int argc, char** argv) {
-    if (argc < 2 || argv[1][0] == '-')
-        throw UsageError("usage: aobest-plan SCENE.json [--backend B] [--planner P] [--time S] [--seed S] "
-                         "[--threads T] [--rate HZ] [--rollouts M] [--out PREFIX]");
-    const std::string path = argv[1];
-    const Arguments args(argc - 1, argv + 1,
-                         {"--backend", "--planner", "--time", "--seed", "--threads", "--rate", "--rollouts", "--out"},
-                         {});
+    CommandLine app("aobest-plan",
+                    "Plans one scene file and writes the robot-ready set-point trajectory, resampled at the "
+                    "command rate, as PREFIX.csv and PREFIX.json.");
+    std::string path;
+    std::string backend;
+    QueryOptions options;
+    options.planner = PlannerKind::ao_best;
+    options.rollouts = 200;
+    double time_s = 0.0;
+    std::uint64_t seed = 1;
+    std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
+    double rate = 200.0;
+    std::string prefix;
+    app.add_option("SCENE.json", path, "the scene file (docs/scene-files.md)")->required();
+    app.add_option("--backend", backend, "physics backend (default: analytic for a 3-DoF scene, else bullet)")
+        ->type_name("B");
+    add_choice(app, "--planner", options.planner, planner_names, "est = one nominal particle");
+    app.add_option("--time", time_s, "planning budget in seconds (default: the file's planner.time_budget_s)")
+        ->type_name("S")
+        ->check(positive_number());
+    app.add_option("--seed", seed, "seed of the planning and the rollouts")
+        ->type_name("S")
+        ->check(whole_number())
+        ->capture_default_str();
+    app.add_option("--threads", threads, "threads of each expansion's particles and of the rollouts")
+        ->type_name("T")
+        ->check(whole_number(1, max_threads))
+        ->capture_default_str();
+    app.add_option("--rate", rate, "command rate of the written trajectory in Hz")
+        ->type_name("HZ")
+        ->check(positive_number())
+        ->capture_default_str();
+    app.add_option("--rollouts", options.rollouts, "Monte-Carlo rollouts of the plan on fresh grasps")
+        ->type_name("M")
+        ->check(whole_number())
+        ->capture_default_str();
+    app.add_option("--out", prefix, "write PREFIX.csv and PREFIX.json (default: SCENE-plan)")->type_name("PREFIX");
+    if (!app.read(argc, argv)) return 0;
+
     const SceneFile file = load_scene_file(path);
-    const std::string backend = args.text("--backend", file.task.dof == DofProjection::planar3 ? "analytic" : "bullet");
-    const std::size_t threads = args.count("--threads", std::max(1U, std::thread::hardware_concurrency()), 1, max_threads);
+    if (backend.empty()) backend = file.task.dof == DofProjection::planar3 ? "analytic" : "bullet";
     const auto runner = scene_file_runner(path, backend, on_threads(threads));
     if (!runner) throw UsageError("--backend: value '" + backend + "' is not a backend of this build");
-
-    QueryOptions options;
-    const std::string planner = args.text("--planner", "ao-best");
-    options.planner = planner == "est" ? PlannerKind::est : planner == "best" ? PlannerKind::best : PlannerKind::ao_best;
-    if (planner != "est" && planner != "best" && planner != "ao-best")
-        throw UsageError("--planner: value '" + planner + "' is not one of est, best, ao-best");
+    const std::string planner = to_string(options.planner);
     options.particles = file.particles;
-    options.time_s = args.positive("--time", file.time_budget_s);
-    options.rollouts = args.count("--rollouts", 200);
-    const std::uint64_t seed = args.count("--seed", 1);
-    const double rate = args.positive("--rate", 200.0);
-    const std::string prefix = args.text("--out", runner->scene + "-plan");
+    options.time_s = time_s > 0.0 ? time_s : file.time_budget_s;
+    if (prefix.empty()) prefix = runner->scene + "-plan";
     require_writable_prefix(prefix);
 
     const TerminalProgress progress;

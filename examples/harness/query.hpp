@@ -31,13 +31,14 @@ namespace aobest::bench {
 
 enum class PlannerKind { est, best, ao_best };
 
+/// The planners' names on the command line and in the JSON files.
+inline const std::vector<std::pair<std::string, PlannerKind>> planner_names{
+    {"est", PlannerKind::est}, {"best", PlannerKind::best}, {"ao-best", PlannerKind::ao_best}};
+
 [[nodiscard]] inline std::string to_string(PlannerKind kind) {
-    switch (kind) {
-        case PlannerKind::est: return "est";
-        case PlannerKind::best: return "best";
-        case PlannerKind::ao_best: break;
-    }
-    return "ao-best";
+    for (const auto& [name, value] : planner_names)
+        if (value == kind) return name;
+    return {};
 }
 
 /// Monte-Carlo rollouts of a plan's controls over `rollouts` fresh grasps.

@@ -47,7 +47,7 @@ aobest_add_expect_test(campaign.refuses_an_unwritable_out_before_planning EXIT n
 set_tests_properties(campaign.refuses_an_unwritable_out_before_planning PROPERTIES TIMEOUT 20)
 
 aobest_add_expect_test(campaign.refuses_unknown_campaign EXIT nonzero
-    MATCH "campaign 'fig9' is not one of fig4, fig5, fig6, table1, fig2"
+    MATCH "CAMPAIGN: value 'fig9' is not one of fig4, fig5, fig6, table1, fig2"
     COMMAND $<TARGET_FILE:aobest-campaign> fig9 --quick)
 
 # Stored plans rolled out again: the file's own evaluation gives its counts.

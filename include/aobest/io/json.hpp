@@ -6,7 +6,11 @@
 // included) become UTF-8, and strings must be valid UTF-8 without raw
 // control characters. Numbers are doubles; one beyond a double's range is
 // refused, one too close to zero to be a double reads as zero (as strtod
-// reads it). Limits that keep a hostile file from taking the process down:
+// reads it). One refusal beyond the RFC: a member name given twice in one
+// object (the RFC leaves its meaning open; a scene file would silently lose
+// one value). Tested against nlohmann's parser on valid documents
+// (tests/unit/io/json_against_nlohmann.cpp). Limits that keep a hostile
+// file from taking the process down:
 // nesting at most `max_depth` levels, files at most `max_file_bytes`, and
 // only regular files are read (a FIFO or a device would block or never end).
 
