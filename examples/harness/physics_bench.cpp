@@ -194,8 +194,8 @@ void abandon_saving(const char* backend, const Engine& engine, AssemblyTask task
 
 // Heap bytes per tree node of B-EST with N = 10, one tree (no restarts):
 // what the heap grew by from `iterations` / 2 to `iterations` expansions
-// over the nodes gained (beliefs, cells and the tree's vector, whose
-// capacity doubles; not the workspace's physics worlds, made once), from
+// over the nodes gained (beliefs, cells, the tree's blocks of nodes; not the
+// workspace's physics worlds, made once), from
 // glibc's allocator statistics (arena and mmapped blocks); and what a node
 // and its belief's particles take themselves.
 template <class Engine>
@@ -207,21 +207,20 @@ void memory_per_node(const char* backend, const Engine& engine, const AssemblyTa
     const auto dyn = make_planning_dynamics(engine, task);
     auto planner = make_best(dyn, task, task.start_belief(10, 5), 5);
     struct Sample {
-        double heap, nodes, capacity;
+        double heap, nodes;
     };
     const auto grow_to = [&](std::size_t expansions) {
         Termination stop = Termination::after_iterations(expansions);
         while (!stop.reached(planner.iterations())) (void)planner.plan(stop);
-        return Sample{heap_in_use(), static_cast<double>(planner.tree().size()),
-                      static_cast<double>(planner.tree().nodes().capacity())};
+        return Sample{heap_in_use(), static_cast<double>(planner.tree().size())};
     };
     const Sample half = grow_to(iterations / 2);
     const Sample end = grow_to(iterations);
     using Node = typename std::remove_cvref_t<decltype(planner.tree())>::Node;
-    std::printf("%-9s B-EST N = 10, nodes %.0f -> %.0f (tree capacity %.0f -> %.0f): %.0f bytes of heap per node; a "
-                "node is %zu bytes, its particles %zu\n",
-                backend, half.nodes, end.nodes, half.capacity, end.capacity,
-                (end.heap - half.heap) / (end.nodes - half.nodes), sizeof(Node), 10 * sizeof(Particle));
+    std::printf("%-9s B-EST N = 10, nodes %.0f -> %.0f: %.0f bytes of heap per node; a node is %zu bytes, its "
+                "particles %zu\n",
+                backend, half.nodes, end.nodes, (end.heap - half.heap) / (end.nodes - half.nodes), sizeof(Node),
+                10 * sizeof(Particle));
 }
 
 void print(const char* backend, const char* scene, std::size_t n, const Figures& f) {

@@ -203,6 +203,10 @@ public:
     [[nodiscard]] const ExpansionStats& stats() const noexcept { return stats_; }
     [[nodiscard]] std::size_t node_count() const noexcept { return tree_.size(); }
     [[nodiscard]] const tree_type& tree() const noexcept { return tree_; }
+    /// Trajectory time at tree node `node` (seconds from the start).
+    [[nodiscard]] double time_at(std::size_t node) const {
+        return tree_.time_at(node, [this](const control_type& u) { return dynamics_.duration(u); });
+    }
     [[nodiscard]] const Cells& cells() const noexcept { return cells_; }
     [[nodiscard]] const Dynamics& dynamics() const noexcept { return dynamics_; }
     [[nodiscard]] const Goal& goal() const noexcept { return goal_; }
@@ -291,7 +295,7 @@ private:
         const auto& node = tree_[parent];
         if constexpr (AbandoningDynamics<Dynamics>) {
             if (params_.abandon_lost_segments) {
-                if (node.time_s + dynamics_.duration(u) > params_.max_plan_duration_s)
+                if (time_at(parent) + dynamics_.duration(u) > params_.max_plan_duration_s)
                     return SegmentOutcome{.abandoned = true};
                 // A relative margin keeps rounding from abandoning a child
                 // that isValid would accept.
@@ -318,14 +322,13 @@ private:
         // isValid: inside the state space, T_max, the cost bound of AO-x,
         // enough survivors. An abandoned child broke one of the last two.
         if (!outcome.in_bounds) return reject(stats_.out_of_bounds);
-        const double time = tree_[parent].time_s + dynamics_.duration(u);
-        if (time > params_.max_plan_duration_s) return reject(stats_.too_long);
+        if (time_at(parent) + dynamics_.duration(u) > params_.max_plan_duration_s) return reject(stats_.too_long);
         if (outcome.abandoned) ++stats_.abandoned;
         if (child.alive_count() < min_alive) return reject(stats_.too_few_survivors);
         const double cost = tree_[parent].cost + outcome.cost;
         if (outcome.abandoned || !(cost < cost_bound)) return reject(stats_.over_cost);
         ++stats_.accepted;
-        const std::size_t node = tree_.add(child, u, parent, cost, time);
+        const std::size_t node = tree_.add(child, u, parent, cost);
         file(node);
         return node;
     }

@@ -110,7 +110,7 @@ TEST_CASE("a trajectory longer than T_max is rejected, with or without its physi
         Termination stop = Termination::after_iterations(600);
         CHECK_FALSE(planner.plan(stop).solved());  // the goal is further than 0.6 s
         CHECK(planner.stats().too_long > 0);
-        for (const auto& node : planner.tree().nodes()) CHECK(node.time_s <= 0.6);
+        for (std::size_t i = 0; i < planner.tree().size(); ++i) CHECK(planner.time_at(i) <= 0.6);
     }
 }
 

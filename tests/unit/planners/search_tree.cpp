@@ -11,11 +11,11 @@ using namespace aobest;
 TEST_CASE("pruning keeps cheap nodes with kept parents and compacts indices") {
     SearchTree<int, int> tree;
     tree.reset(0);
-    const auto a = tree.add(1, 0, 0, 1.0, 0.1);   // kept
-    const auto b = tree.add(2, 0, 0, 5.0, 0.1);   // pruned (cost)
-    tree.add(3, 0, a, 2.0, 0.2);                  // kept
-    tree.add(4, 0, b, 5.5, 0.2);                  // pruned (parent and cost)
-    tree.add(5, 0, a, 3.9, 0.3);                  // kept
+    const auto a = tree.add(1, 0, 0, 1.0);   // kept
+    const auto b = tree.add(2, 0, 0, 5.0);   // pruned (cost)
+    tree.add(3, 0, a, 2.0);                  // kept
+    tree.add(4, 0, b, 5.5);                  // pruned (parent and cost)
+    tree.add(5, 0, a, 3.9);                  // kept
     tree.prune_above(4.0);
     REQUIRE(tree.size() == 4);
     CHECK(tree[0].belief == 0);
@@ -25,6 +25,10 @@ TEST_CASE("pruning keeps cheap nodes with kept parents and compacts indices") {
     CHECK(tree[3].belief == 5);
     CHECK(tree[3].parent == 1);
     CHECK(tree.path_to(3) == std::vector<std::size_t>{0, 1, 3});
+    // A node's time: its edges' durations summed from the root (0.1 s each here).
+    const auto duration = [](int) { return 0.1; };
+    CHECK(tree.time_at(0, duration) == 0.0);
+    CHECK(tree.time_at(3, duration) == 0.1 + 0.1);
 }
 
 TEST_CASE("the goal bias keeps the k closest nodes, older first on ties, and never a NaN") {
