@@ -1,6 +1,8 @@
 # aobest-bench's JSON gives both readings of its rollouts, consistent with
 # each other and with the per-rollout columns (eval_json_consistent.py).
-execute_process(COMMAND "${BENCH}" --scene toy-peg --planner best --queries 2 --time 30 --max-expansions 20000
+# The expansion budget ends the queries; the time only caps them, so that a
+# slow build (a sanitizer's) plans the same trees.
+execute_process(COMMAND "${BENCH}" --scene toy-peg --planner best --queries 2 --time 300 --max-expansions 20000
                         --rollouts 30 --json "${WORK_DIR}/eval.json"
                 RESULT_VARIABLE planned OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT planned EQUAL 0)
