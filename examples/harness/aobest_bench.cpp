@@ -144,12 +144,9 @@ int run(int argc, char** argv) {
                "runs the plan to its end whatever the wrench and records each rollout's peak force and torque; "
                "both gives both from one run");
     app.add_option("--seed", seed, "base seed")->type_name("S")->check(whole_number())->capture_default_str();
-    app.add_option("--threads", threads,
-                   "threads of one pool: a batch's expansions with --batch, else each expansion's particles; and "
-                   "the rollouts' particles")
-        ->type_name("T")
-        ->check(whole_number(1, aobest::max_threads))
-        ->capture_default_str();
+    add_threads_flag(app, threads,
+                     "threads of one pool: a batch's expansions with --batch, else each expansion's particles; and "
+                     "the rollouts' particles");
     app.add_option("--batch", options.batch_size,
                    "expansions drawn together and integrated on the threads (1: Algorithm 1 as written; the tree "
                    "depends on B, not on T)")

@@ -111,10 +111,7 @@ int run(int argc, char** argv) {
     add_set_flag(app, extra,
                  "replace a member of the scene file the rollouts run (repeatable), on top of the campaign's own "
                  "--set for lines other than EST's");
-    app.add_option("--threads", threads, "threads of the rollouts")
-        ->type_name("T")
-        ->check(whole_number(1, max_threads))
-        ->capture_default_str();
+    add_threads_flag(app, threads, "threads of the rollouts");
     if (!app.read(argc, argv)) return 0;
 
     const json::Value doc = json::parse(read_text(path), path);

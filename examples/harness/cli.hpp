@@ -5,6 +5,7 @@
 // "-5" into an unsigned, saturate an overflow and accept "nan"; every error
 // names the flag and the value.
 
+#include <aobest/detail/thread_limit.hpp>
 #include <aobest/errors.hpp>
 
 #include <CLI/CLI.hpp>
@@ -144,6 +145,14 @@ private:
         return out;
     }
 };
+
+/// --threads T, in [1, max_threads].
+inline CLI::Option* add_threads_flag(CLI::App& app, std::size_t& threads, const std::string& description) {
+    return app.add_option("--threads", threads, description)
+        ->type_name("T")
+        ->check(whole_number(1, aobest::max_threads))
+        ->capture_default_str();
+}
 
 /// A program's command line: --help, and the policy every flag shares (the
 /// last of a repeated flag wins; lists are declared with `take_all`).

@@ -62,15 +62,8 @@ int run(int argc, char** argv) {
         ->check(whole_number(1))
         ->capture_default_str();
     app.add_option("--seed", seed, "base seed")->type_name("S")->check(whole_number())->capture_default_str();
-    app.add_option("--threads", threads, "threads of each expansion's particles and of the rollouts")
-        ->type_name("T")
-        ->check(whole_number(1, max_threads))
-        ->capture_default_str();
-    app.add_option("--rate", rate, "command rate of the written trajectory in Hz")
-        ->type_name("HZ")
-        ->check(positive_number())
-        ->capture_default_str();
-    app.add_option("--out", prefix, "write PREFIX.csv and PREFIX.json (default: SCENE-demo)")->type_name("PREFIX");
+    add_threads_flag(app, threads, "threads of each expansion's particles and of the rollouts");
+    add_trajectory_flags(app, rate, prefix, "SCENE-demo");
     if (!app.read(argc, argv)) return 0;
     if (prefix.empty()) prefix = scene + "-demo";
     require_writable_prefix(prefix);

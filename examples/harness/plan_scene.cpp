@@ -44,19 +44,12 @@ int run(int argc, char** argv) {
         ->type_name("S")
         ->check(whole_number())
         ->capture_default_str();
-    app.add_option("--threads", threads, "threads of each expansion's particles and of the rollouts")
-        ->type_name("T")
-        ->check(whole_number(1, max_threads))
-        ->capture_default_str();
-    app.add_option("--rate", rate, "command rate of the written trajectory in Hz")
-        ->type_name("HZ")
-        ->check(positive_number())
-        ->capture_default_str();
+    add_threads_flag(app, threads, "threads of each expansion's particles and of the rollouts");
     app.add_option("--rollouts", options.rollouts, "Monte-Carlo rollouts of the plan on fresh grasps")
         ->type_name("M")
         ->check(whole_number())
         ->capture_default_str();
-    app.add_option("--out", prefix, "write PREFIX.csv and PREFIX.json (default: SCENE-plan)")->type_name("PREFIX");
+    add_trajectory_flags(app, rate, prefix, "SCENE-plan");
     if (!app.read(argc, argv)) return 0;
 
     const SceneFile file = load_scene_file(path);

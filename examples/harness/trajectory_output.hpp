@@ -18,6 +18,16 @@ struct TrajectoryOutput {
     std::size_t samples = 0;
 };
 
+/// The flags of the written trajectory: --rate HZ and --out PREFIX.
+inline void add_trajectory_flags(CLI::App& app, double& rate_hz, std::string& prefix, const std::string& default_prefix) {
+    app.add_option("--rate", rate_hz, "command rate of the written trajectory in Hz")
+        ->type_name("HZ")
+        ->check(positive_number())
+        ->capture_default_str();
+    app.add_option("--out", prefix, "write PREFIX.csv and PREFIX.json (default: " + default_prefix + ")")
+        ->type_name("PREFIX");
+}
+
 /// Refuses, before planning, a PREFIX whose .csv or .json could not be written.
 inline void require_writable_prefix(const std::string& prefix) {
     for (const char* extension : {".csv", ".json"}) require_writable(prefix + extension, "--out");
