@@ -17,6 +17,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -47,13 +48,20 @@ public:
             range, "whole_number"};
 }
 
+// The number `s` spells, whole: nothing before or after it.
+[[nodiscard]] inline std::optional<double> read_number(const std::string& s) {
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc{} || end != s.data() + s.size()) return std::nullopt;
+    return v;
+}
+
 /// A positive finite number.
 [[nodiscard]] inline CLI::Validator positive_number() {
     return {[](std::string& s) -> std::string {
-                double v = 0.0;
-                const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-                if (ec != std::errc{} || end != s.data() + s.size()) return "value '" + s + "' is not a number";
-                if (!(v > 0.0) || !std::isfinite(v)) return "value '" + s + "' must be a positive finite number";
+                const auto v = read_number(s);
+                if (!v) return "value '" + s + "' is not a number";
+                if (!(*v > 0.0) || !std::isfinite(*v)) return "value '" + s + "' must be a positive finite number";
                 return {};
             },
             "> 0", "positive_number"};
@@ -63,10 +71,9 @@ public:
 [[nodiscard]] inline CLI::Validator fraction(bool below_one = false) {
     return CLI::Validator(
         [below_one](std::string& s) -> std::string {
-            double v = 0.0;
-            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-            if (ec != std::errc{} || end != s.data() + s.size()) return "value '" + s + "' is not a number";
-            if (!(v > 0.0) || (below_one ? !(v < 1.0) : !(v <= 1.0)))
+            const auto v = read_number(s);
+            if (!v) return "value '" + s + "' is not a number";
+            if (!(*v > 0.0) || (below_one ? !(*v < 1.0) : !(*v <= 1.0)))
                 return "value '" + s + "' must lie in " + (below_one ? "(0, 1)" : "(0, 1]");
             return {};
         },

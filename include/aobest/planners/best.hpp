@@ -132,7 +132,7 @@ public:
             for (std::size_t k = 0; k < batch_.size(); ++k) {
                 if (k > 0 && stop.reached(iterations_)) return failure(stop);
                 Expansion& e = batch_[k];
-                const auto node = accept(e.parent, e.control, e.outcome, e.child, cost_bound, min_alive);
+                const auto node = accept(e.parent, e.control, e.too_long, e.outcome, e.child, cost_bound, min_alive);
                 if (!node) continue;
                 if (goal_.contains(tree_[*node].belief)) return extract(*node, stop);
                 if constexpr (ApproachableGoal<Goal, belief_type> &&
@@ -280,23 +280,31 @@ private:
     // calling thread, then integrate for each, concurrently: the batch
     // depends on the seed and the batch size only.
     void propagate_batch(double cost_bound, std::size_t min_alive) {
-        for (Expansion& e : batch_) draw(e.parent, e.control);
+        for (Expansion& e : batch_) {
+            draw(e.parent, e.control);
+            e.too_long = over_max_duration(e.parent, e.control);
+        }
         pool_->run(batch_.size(), [&](std::size_t k) {
             Expansion& e = batch_[k];
-            e.outcome = integrate(e.parent, e.control, e.child, workspaces_[k], cost_bound, min_alive);
+            e.outcome = integrate(e.parent, e.control, e.too_long, e.child, workspaces_[k], cost_bound, min_alive);
         });
+    }
+
+    // Whether the trajectory would pass T_max with `u` after `parent`: asked
+    // once per expansion (a node's time is summed along its path).
+    [[nodiscard]] bool over_max_duration(std::size_t parent, const control_type& u) const {
+        return time_at(parent) + dynamics_.duration(u) > params_.max_plan_duration_s;
     }
 
     // integrate of Algorithm 1. With `abandon_lost_segments`, a segment past
     // T_max is not simulated, and the dynamics learns the rest of isValid.
-    SegmentOutcome integrate(std::size_t parent, const control_type& u, belief_type& child,
+    SegmentOutcome integrate(std::size_t parent, const control_type& u, bool too_long, belief_type& child,
                              typename Dynamics::workspace_type& workspace, double cost_bound,
                              std::size_t min_alive) const {
         const auto& node = tree_[parent];
         if constexpr (AbandoningDynamics<Dynamics>) {
             if (params_.abandon_lost_segments) {
-                if (time_at(parent) + dynamics_.duration(u) > params_.max_plan_duration_s)
-                    return SegmentOutcome{.abandoned = true};
+                if (too_long) return SegmentOutcome{.abandoned = true};
                 // A relative margin keeps rounding from abandoning a child
                 // that isValid would accept.
                 const double max_cost = cost_bound - node.cost + 1e-9 * cost_bound;
@@ -310,19 +318,21 @@ private:
     // calling thread (the stop controls).
     std::optional<std::size_t> expand(std::size_t parent, const control_type& u, double cost_bound,
                                       std::size_t min_alive) {
-        const SegmentOutcome outcome = integrate(parent, u, child_, workspaces_[0], cost_bound, min_alive);
-        return accept(parent, u, outcome, child_, cost_bound, min_alive);
+        const bool over_time = over_max_duration(parent, u);
+        const SegmentOutcome outcome = integrate(parent, u, over_time, child_, workspaces_[0], cost_bound, min_alive);
+        return accept(parent, u, over_time, outcome, child_, cost_bound, min_alive);
     }
 
     // isValid + append for a propagated control; counts an iteration.
     // Returns the new node, or nothing when isValid rejects it.
-    std::optional<std::size_t> accept(std::size_t parent, const control_type& u, const SegmentOutcome& outcome,
-                                      const belief_type& child, double cost_bound, std::size_t min_alive) {
+    std::optional<std::size_t> accept(std::size_t parent, const control_type& u, bool too_long,
+                                      const SegmentOutcome& outcome, const belief_type& child, double cost_bound,
+                                      std::size_t min_alive) {
         ++iterations_;
         // isValid: inside the state space, T_max, the cost bound of AO-x,
         // enough survivors. An abandoned child broke one of the last two.
         if (!outcome.in_bounds) return reject(stats_.out_of_bounds);
-        if (time_at(parent) + dynamics_.duration(u) > params_.max_plan_duration_s) return reject(stats_.too_long);
+        if (too_long) return reject(stats_.too_long);
         if (outcome.abandoned) ++stats_.abandoned;
         if (child.alive_count() < min_alive) return reject(stats_.too_few_survivors);
         const double cost = tree_[parent].cost + outcome.cost;
@@ -395,6 +405,7 @@ private:
     struct Expansion {
         std::size_t parent = 0;
         control_type control{};
+        bool too_long = false;  ///< the segment would pass T_max
         SegmentOutcome outcome;
         belief_type child;
     };
