@@ -106,9 +106,12 @@ inline void write_trajectory_csv(std::ostream& out, const std::vector<Trajectory
     }
 }
 
-/// JSON: {"metadata": {...}, "columns": [...], "samples": [[...], ...]}.
+/// JSON: {"metadata": {...}, "columns": [...], "samples": [[...], ...]}, and
+/// with `controls` also "controls": [[vx, vy, vz, wx, wy, wz, duration_s], ...],
+/// the plan itself (each segment's end twist and duration, written to
+/// round-trip), from which it can be replayed exactly.
 inline void write_trajectory_json(std::ostream& out, const std::vector<TrajectorySample>& samples,
-                                  const TrajectoryMetadata& metadata) {
+                                  const TrajectoryMetadata& metadata, const std::vector<SetPointRamp>& controls = {}) {
     out << "{\n  \"metadata\": {";
     for (std::size_t i = 0; i < metadata.size(); ++i)
         out << (i ? ",\n    " : "\n    ") << detail::json_string(metadata[i].first) << ": "
@@ -128,7 +131,17 @@ inline void write_trajectory_json(std::ostream& out, const std::vector<Trajector
         for (std::size_t c = 0; c < row.size(); ++c) out << (c ? ", " : "") << detail::number(row[c]);
         out << ']';
     }
-    out << "\n  ]\n}\n";
+    out << "\n  ]";
+    if (!controls.empty()) {
+        out << ",\n  \"controls\": [";
+        for (std::size_t i = 0; i < controls.size(); ++i) {
+            out << (i ? ",\n    [" : "\n    [");
+            for (Eigen::Index c = 0; c < 6; ++c) out << detail::number(controls[i].end_twist[c]) << ", ";
+            out << detail::number(controls[i].duration_s) << ']';
+        }
+        out << "\n  ]";
+    }
+    out << "\n}\n";
 }
 
 }  // namespace aobest

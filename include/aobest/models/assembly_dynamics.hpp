@@ -72,6 +72,14 @@ inline void require_reachable_goal(double depth_m, double tolerance_m = goal_ove
                            " m): the part cannot reach the goal; is it wider than its hole?");
 }
 
+/// One particle at one time step of a traced segment (Workspace::trace_steps).
+struct StepTrace {
+    Pose pose;
+    Wrench wrench = Wrench::Zero();  ///< h at that instant [N; N m]
+    double spring_rate_W = 0.0;      ///< the cost's per-particle rate ℓ at that instant
+    bool alive = false;              ///< false once removed (and at the step that removed it)
+};
+
 template <ContactEngine Engine, CostFunction<ImpedanceSample> Cost = SpringWork>
 class AssemblyDynamics {
 public:
@@ -107,6 +115,17 @@ public:
         /// Per particle, the peaks met since `run_as_executed`.
         [[nodiscard]] const std::vector<WrenchPeak>& peaks() const noexcept { return peaks_; }
 
+        /// Keep (or stop keeping) every particle's state at each step of a
+        /// segment, knots included, until the next segment: for looking at a
+        /// plan between its knots. Planning never needs it.
+        void trace_steps(bool on) noexcept {
+            tracing_ = on;
+            trace_.clear();
+        }
+        /// The last segment's trace, particle-major: `trace()[i * (steps + 1) + k]`
+        /// for step k = 0 … steps of particle i; empty unless tracing.
+        [[nodiscard]] const std::vector<StepTrace>& trace() const noexcept { return trace_; }
+
     private:
         friend class AssemblyDynamics;
         template <class F>
@@ -127,6 +146,8 @@ public:
         std::vector<std::size_t> removed_at_;  // step of removal, `steps + 1` if never
         bool as_executed_ = false;
         std::vector<WrenchPeak> peaks_;        // per particle, while as executed
+        bool tracing_ = false;
+        std::vector<StepTrace> trace_;         // particle-major, steps + 1 per particle, while tracing
         // The last traits table checked: a tree shares one, so it is checked once.
         std::shared_ptr<const std::vector<ParticleTraits>> checked_traits_;
     };
@@ -199,6 +220,11 @@ public:
         }
         ws.rates_.assign(n * steps, 0.0);
         ws.removed_at_.assign(n, steps + 1);
+        if (ws.tracing_) {
+            ws.trace_.assign(n * (steps + 1), StepTrace{});
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t k = 0; k <= steps; ++k) ws.trace_[i * (steps + 1) + k].pose = from.particles[i].pose;
+        }
 
         const std::size_t chunks = std::min(ws.threads(), std::max<std::size_t>(n, 1));
         const std::size_t per_chunk = (n + chunks - 1) / std::max<std::size_t>(chunks, 1);
@@ -359,7 +385,11 @@ private:
                 Particle& p = to.particles[i];
                 if (!p.alive) continue;
                 const ImpedanceEvaluation e = impedance_.evaluate(p, to.grasp_error(i), ws.set_points_[k]);
-                if (!check_alive(p, i, k, e, ws)) {
+                const bool alive = check_alive(p, i, k, e, ws);
+                if (ws.tracing_)
+                    ws.trace_[i * (steps + 1) + k] = {p.pose, e.sample.wrench,
+                                                      alive ? cost_.particle_rate(e.sample) : 0.0, alive};
+                if (!alive) {
                     world.set_enabled(i - first, false);
                     ++removed;
                     continue;

@@ -64,3 +64,24 @@ TEST_CASE("CSV and JSON exports carry the metadata and one row per sample") {
     CHECK(std::get<json::Array>(doc.find("columns")->data).size() == 14);
     CHECK(std::get<std::string>(doc.find("metadata")->find("seed")->data) == "7");
 }
+
+TEST_CASE("the JSON export can carry the controls, bit for bit, so that a plan can be replayed from it") {
+    const auto controls = some_controls();
+    const auto samples = resample_set_points(SetPoint{}, controls, 0.001, 200.0);
+    std::ostringstream js;
+    write_trajectory_json(js, samples, {{"scene", "toy-peg"}}, controls);
+    const json::Value doc = json::parse(js.str());
+    REQUIRE(doc.find("controls") != nullptr);
+    const auto& rows = std::get<json::Array>(doc.find("controls")->data);
+    REQUIRE(rows.size() == controls.size());
+    for (std::size_t i = 0; i < controls.size(); ++i) {
+        const auto& row = std::get<json::Array>(rows[i].data);
+        REQUIRE(row.size() == 7);
+        for (Eigen::Index c = 0; c < 6; ++c)
+            CHECK(std::get<double>(row[static_cast<std::size_t>(c)].data) == controls[i].end_twist[c]);
+        CHECK(std::get<double>(row[6].data) == controls[i].duration_s);
+    }
+    std::ostringstream without;
+    write_trajectory_json(without, samples, {{"scene", "toy-peg"}});
+    CHECK(json::parse(without.str()).find("controls") == nullptr);
+}

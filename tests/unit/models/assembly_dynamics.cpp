@@ -120,6 +120,42 @@ TEST_CASE("a particle over the wrench limit is removed, the others go on") {
     CHECK(next.particles[1].alive);
 }
 
+TEST_CASE("a traced segment keeps every step, and tracing changes nothing it traces") {
+    // Pressing onto a floor, so that the wrench and the spring work are not zero.
+    const AnalyticDynamics dyn = peg_dynamics(-0.035);
+    const ParticleBelief start = noisy_start(3, 0.0);
+    Twist down = Twist::Zero();
+    down[2] = -0.05;
+    const SetPointRamp press{down, 0.6};  // the set point sinks 15 mm, 5 mm into the floor
+    auto plain = dyn.make_workspace();
+    AnalyticDynamics::workspace_type traced(std::size_t{2});  // on two threads: each writes its own particles
+    traced.trace_steps(true);
+    ParticleBelief untraced_end;
+    ParticleBelief traced_end;
+    const SegmentOutcome untraced = dyn.propagate(start, press, untraced_end, plain);
+    const SegmentOutcome outcome = dyn.propagate(start, press, traced_end, traced);
+    CHECK(plain.trace().empty());
+    const std::size_t steps = dyn.steps_of(press.duration_s);
+    REQUIRE(traced.trace().size() == start.particle_count() * (steps + 1));
+    CHECK(outcome.cost == untraced.cost);
+    double cost = 0.0;
+    for (std::size_t k = 0; k < steps; ++k) {
+        double rates = 0.0;
+        for (std::size_t i = 0; i < start.particle_count(); ++i) rates += traced.trace()[i * (steps + 1) + k].spring_rate_W;
+        cost += dyn.time_step() * (dyn.cost().time_rate() + rates / static_cast<double>(start.particle_count()));
+    }
+    CHECK(cost == doctest::Approx(outcome.cost).epsilon(1e-12));
+    for (std::size_t i = 0; i < start.particle_count(); ++i) {
+        const StepTrace& first = traced.trace()[i * (steps + 1)];
+        const StepTrace& last = traced.trace()[i * (steps + 1) + steps];
+        CHECK(first.pose.position == start.particles[i].pose.position);
+        CHECK(last.pose.position == untraced_end.particles[i].pose.position);
+        CHECK(last.pose.position == traced_end.particles[i].pose.position);
+        CHECK(last.alive);
+        CHECK(last.wrench.head<3>().norm() > 1.0);  // pressed onto the floor
+    }
+}
+
 TEST_CASE("results do not depend on the number of threads") {
     const ParticleBelief start = noisy_start(7, -0.02);
     Twist v = Twist::Zero();
