@@ -8,19 +8,34 @@
 find_package(CLI11 2.1 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 
+# Plan pages (aobest-view, --html) inline Debian's three.js r111 (libjs-three):
+# its three.min.js and the OrbitControls of its examples, read when a page is
+# written. Without it the tools refuse --html, naming the package.
+find_path(AOBEST_THREE_JS_DIR NAMES three.min.js examples/js/controls/OrbitControls.js
+    PATHS /usr/share/javascript/three NO_DEFAULT_PATH
+    DOC "three.js r111 (Debian: libjs-three) for the plan pages")
+if(AOBEST_THREE_JS_DIR AND EXISTS "${AOBEST_THREE_JS_DIR}/examples/js/controls/OrbitControls.js")
+    set(three_js_dir "${AOBEST_THREE_JS_DIR}")
+else()
+    set(three_js_dir "")
+    message(STATUS "aobest: no plan pages, aobest-view and --html refuse (needs libjs-three)")
+endif()
+
 # A harness tool: an executable of examples/ that also sees the harness's
-# headers and the shipped scenes.
+# headers, the shipped scenes and the page's parts.
 function(aobest_add_harness_tool name)
     aobest_add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
     target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-    target_compile_definitions(${name} PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+    target_compile_definitions(${name} PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
+        AOBEST_VIEW_TEMPLATE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/view" AOBEST_THREE_JS_DIR="${three_js_dir}")
 endfunction()
 
 aobest_add_harness_tool(aobest-demo demo.cpp)
 aobest_add_harness_tool(aobest-plan plan_scene.cpp)
 aobest_add_harness_tool(aobest-bench aobest_bench.cpp)
 aobest_add_harness_tool(aobest-physics-bench physics_bench.cpp)
+aobest_add_harness_tool(aobest-view aobest_view.cpp)
 
 # Stored campaign plans rolled out again (aobest-rollout): reads the kept
 # .json.gz files through zlib.

@@ -3,14 +3,16 @@
 // particle) and with AO-B-EST (N = 10 particles), evaluates every plan on
 // fresh rollouts drawn from the grasp uncertainty, prints a table of success
 // rates, cost and planning time, and writes the AO-B-EST plan with the best
-// rollout success as a 200 Hz set-point trajectory (PREFIX.csv, PREFIX.json).
+// rollout success as a 200 Hz set-point trajectory (PREFIX.csv, PREFIX.json)
+// and as a page that shows it in 3D (SCENE-demo.html, aobest-view).
 // Robust plans come from the particles: EST's plans only work for the grasp
 // they assumed.
 //
 //   aobest-demo [--scene peg-3d] [--backend bullet] [--queries 3] [--time 20] [--rollouts 200]
-//               [--seed 1] [--threads 2] [--rate 200] [--out peg-3d-demo]
+//               [--seed 1] [--threads 2] [--rate 200] [--out peg-3d-demo] [--html peg-3d-demo.html] [--fresh 50]
 
 #include "cli.hpp"
+#include "plan_page.hpp"
 #include "scenes.hpp"
 #include "terminal_progress.hpp"
 #include "trajectory_output.hpp"
@@ -50,6 +52,8 @@ int run(int argc, char** argv) {
     std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
     double rate = 200.0;
     std::string prefix;
+    std::string html;
+    std::size_t fresh = 50;
     app.add_option("--scene", scene, "a shipped scene (aobest-bench --list)")->capture_default_str();
     app.add_option("--backend", backend, "physics backend")->capture_default_str();
     app.add_option("--queries", queries, "queries per planner")->type_name("Q")->check(whole_number(1))->capture_default_str();
@@ -64,9 +68,14 @@ int run(int argc, char** argv) {
     app.add_option("--seed", seed, "base seed")->type_name("S")->check(whole_number())->capture_default_str();
     add_threads_flag(app, threads, "threads of each expansion's particles and of the rollouts");
     add_trajectory_flags(app, rate, prefix, "SCENE-demo");
+    add_page_flags(app, html, fresh, "SCENE-demo.html, when three.js is there");
     if (!app.read(argc, argv)) return 0;
     if (prefix.empty()) prefix = scene + "-demo";
     require_writable_prefix(prefix);
+    // The page by default only where it can be written; asked for, it must be.
+    const bool page_asked = !html.empty();
+    if (!page_asked && pages_available()) html = scene + "-demo.html";
+    if (!html.empty()) require_writable_page(html);
 
     const auto runner = find_scene(scene, backend, on_threads(threads));
     if (!runner) throw UsageError("--scene/--backend: '" + scene + "' on '" + backend + "' is not in this build");
@@ -112,14 +121,22 @@ int run(int argc, char** argv) {
         return 1;
     }
     const SceneFile file = load_scene_file(shipped_scene(scene));
-    const TrajectoryOutput written = write_plan_trajectory(
-        prefix, file.task.start, file.time_step_s, rate, *best_plan,
-        {{"scene", scene}, {"backend", backend}, {"planner", "ao-best"}, {"particles", "10"}});
+    const TrajectoryMetadata metadata{{"scene", scene}, {"backend", backend}, {"planner", "ao-best"}, {"particles", "10"}};
+    const TrajectoryOutput written =
+        write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, *best_plan, metadata);
     std::printf("\nwrote %s.csv and %s.json: the AO-B-EST plan of seed %llu (%.1f %% rollout success strict, %.1f %% "
                 "as executed, %.2f s of motion), %zu set points at %.0f Hz\n",
                 prefix.c_str(), prefix.c_str(), static_cast<unsigned long long>(best_plan->seed),
                 100.0 * best_plan->eval_success, 100.0 * best_plan->eval_success_as_executed,
                 best_plan->plan_duration_s, written.samples, rate);
+    if (html.empty()) {
+        std::printf("no page of the plan: three.js was not found when aobest was configured (Debian: libjs-three)\n");
+        return 0;
+    }
+    const PageSummary page = write_plan_page(html, *runner, file, {best_plan->controls, 10, best_plan->seed, false},
+                                             fresh, rate, plan_metadata(metadata, *best_plan, rate));
+    std::printf("wrote %s (%.1f kB): the plan in 3D with its particles and %zu fresh grasps; open it in a browser\n",
+                html.c_str(), static_cast<double>(page.bytes) / 1000.0, page.fresh);
     return 0;
 }
 

@@ -5,8 +5,10 @@
 //
 //   aobest-plan examples/scenes/peg-3d.json --backend bullet --planner ao-best
 //               --time 30 --seed 1 --threads 2 --out peg-3d-plan [--rate 200] [--rollouts 200]
+//               [--html peg-3d-plan.html --fresh 50]
 
 #include "cli.hpp"
+#include "plan_page.hpp"
 #include "scenes.hpp"
 #include "terminal_progress.hpp"
 #include "trajectory_output.hpp"
@@ -33,6 +35,8 @@ int run(int argc, char** argv) {
     std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
     double rate = 200.0;
     std::string prefix;
+    std::string html;
+    std::size_t fresh = 50;
     app.add_option("SCENE.json", path, "the scene file (docs/scene-files.md)")->required();
     app.add_option("--backend", backend, "physics backend (default: analytic for a 3-DoF scene, else bullet)")
         ->type_name("B");
@@ -50,6 +54,7 @@ int run(int argc, char** argv) {
         ->check(whole_number())
         ->capture_default_str();
     add_trajectory_flags(app, rate, prefix, "SCENE-plan");
+    add_page_flags(app, html, fresh, "");
     if (!app.read(argc, argv)) return 0;
 
     const SceneFile file = load_scene_file(path);
@@ -61,6 +66,7 @@ int run(int argc, char** argv) {
     options.time_s = time_s > 0.0 ? time_s : file.time_budget_s;
     if (prefix.empty()) prefix = runner->scene + "-plan";
     require_writable_prefix(prefix);
+    if (!html.empty()) require_writable_page(html);
 
     const TerminalProgress progress;
     stop_on_interrupt();
@@ -75,18 +81,26 @@ int run(int argc, char** argv) {
                     record.iterations, record.nodes);
         return 1;
     }
+    const TrajectoryMetadata metadata{
+        {"scene", runner->scene},
+        {"scene_file", path},
+        {"backend", backend},
+        {"planner", planner},
+        {"particles", std::to_string(options.planner == PlannerKind::est ? 1 : options.particles)}};
     const TrajectoryOutput written =
-        write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, record,
-                              {{"scene", runner->scene},
-                               {"scene_file", path},
-                               {"backend", backend},
-                               {"planner", planner},
-                               {"particles", std::to_string(options.planner == PlannerKind::est ? 1 : options.particles)}});
+        write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, record, metadata);
     std::printf("%s on %s, %s: cost %.4f, %.2f s of motion, first plan after %.2f s, rollout success %.1f %% strict, "
                 "%.1f %% as executed\nwrote %s.csv and %s.json (%zu samples at %.0f Hz)\n",
                 runner->scene.c_str(), backend.c_str(), planner.c_str(), record.cost, record.plan_duration_s,
                 record.time_to_first_s, 100.0 * record.eval_success, 100.0 * record.eval_success_as_executed,
                 prefix.c_str(), prefix.c_str(), written.samples, rate);
+    if (!html.empty()) {
+        const PageSummary page = write_plan_page(
+            html, *runner, file, {record.controls, options.particles, seed, options.planner == PlannerKind::est}, fresh,
+            rate, plan_metadata(metadata, record, rate));
+        std::printf("wrote %s (%.1f kB): the plan in 3D with %zu fresh grasps, opens offline in a browser\n",
+                    html.c_str(), static_cast<double>(page.bytes) / 1000.0, page.fresh);
+    }
     return 0;
 }
 

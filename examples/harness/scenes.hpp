@@ -4,6 +4,7 @@
 // (AOBEST_BENCH_WITH_BULLET is set by examples/CMakeLists.txt).
 
 #include "cli.hpp"
+#include "plan_trace.hpp"
 #include "query.hpp"
 
 #include <aobest/aobest.hpp>
@@ -40,6 +41,12 @@ struct SceneRunner {
     std::function<std::vector<ParticleBelief>(const std::vector<SetPointRamp>& controls, std::size_t particles,
                                               std::uint64_t seed, bool nominal)>
         knots;
+    /// A plan replayed for looking at it (plan_trace.hpp), sampled at
+    /// `rate_hz`: a query's planning particles on the planning dynamics, and
+    /// `fresh` grasps of seed `fresh_seed` on the rollout dynamics.
+    std::function<PlanReplay(const std::vector<SetPointRamp>& controls, std::size_t particles, std::uint64_t seed,
+                             bool nominal, std::size_t fresh, std::uint64_t fresh_seed, double rate_hz)>
+        replay;
 };
 
 /// How a runner is built from a scene.
@@ -75,7 +82,7 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
                         Dynamics executing) {
     auto plan_on = std::make_shared<const Dynamics>(std::move(planning));
     auto run_on = std::make_shared<const Dynamics>(std::move(executing));
-    SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}};
+    SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}, {}};
     runner.evaluate = [run_on, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
                                      std::uint64_t seed, EvaluationSemantics semantics) {
         return evaluate_controls(*run_on, task, controls, rollouts, seed, semantics);
@@ -90,6 +97,16 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
                                    std::uint64_t seed, bool nominal) {
         auto workspace = plan_on->make_workspace();
         return replay(*plan_on, task.start_belief(particles, seed, nominal), controls, workspace).beliefs;
+    };
+    runner.replay = [plan_on, run_on, task](const std::vector<SetPointRamp>& controls, std::size_t particles,
+                                            std::uint64_t seed, bool nominal, std::size_t fresh,
+                                            std::uint64_t fresh_seed, double rate_hz) {
+        PlanReplay out;
+        out.set_points = resample_set_points(SetPoint{task.start, Twist::Zero()}, controls, run_on->time_step(), rate_hz);
+        out.planning = trace_cloud(*plan_on, task.start_belief(particles, seed, nominal), controls, rate_hz,
+                                   /*as_executed=*/false);
+        if (fresh > 0) out.fresh = trace_fresh_grasps(*run_on, task, controls, fresh, fresh_seed, rate_hz);
+        return out;
     };
     return runner;
 }

@@ -33,20 +33,28 @@ inline void require_writable_prefix(const std::string& prefix) {
     for (const char* extension : {".csv", ".json"}) require_writable(prefix + extension, "--out");
 }
 
-inline TrajectoryOutput write_plan_trajectory(const std::string& prefix, const Pose& start, double time_step_s,
-                                              double rate_hz, const QueryRecord& record, TrajectoryMetadata metadata) {
-    const auto samples = resample_set_points(SetPoint{start, Twist::Zero()}, record.controls, time_step_s, rate_hz);
+/// `metadata` and what the record says of its plan: seed, cost, duration, rate, rollout success.
+[[nodiscard]] inline TrajectoryMetadata plan_metadata(TrajectoryMetadata metadata, const QueryRecord& record,
+                                                      double rate_hz) {
     metadata.insert(metadata.end(), {{"seed", std::to_string(record.seed)},
                                      {"cost", detail::describe(record.cost)},
                                      {"duration_s", detail::describe(record.plan_duration_s)},
                                      {"rate_hz", detail::describe(rate_hz)},
                                      {"rollout_success", detail::describe(record.eval_success)}});
-    for (const auto& [extension, write] :
-         {std::pair{".csv", &write_trajectory_csv}, std::pair{".json", &write_trajectory_json}}) {
-        OutputFile out(prefix + extension, "--out");
-        write(out.stream(), samples, metadata);
-        out.commit();
-    }
+    return metadata;
+}
+
+inline TrajectoryOutput write_plan_trajectory(const std::string& prefix, const Pose& start, double time_step_s,
+                                              double rate_hz, const QueryRecord& record, TrajectoryMetadata metadata) {
+    const auto samples = resample_set_points(SetPoint{start, Twist::Zero()}, record.controls, time_step_s, rate_hz);
+    metadata = plan_metadata(std::move(metadata), record, rate_hz);
+    OutputFile csv(prefix + ".csv", "--out");
+    write_trajectory_csv(csv.stream(), samples, metadata);
+    csv.commit();
+    // The JSON also holds the controls, so that aobest-view can replay the plan exactly.
+    OutputFile json(prefix + ".json", "--out");
+    write_trajectory_json(json.stream(), samples, metadata, record.controls);
+    json.commit();
     return {prefix, samples.size()};
 }
 

@@ -1,0 +1,64 @@
+#pragma once
+// A plan as aobest-plan and the demo write it (PREFIX.json, trajectory
+// export): its metadata and its controls, enough to replay it exactly.
+// Errors name --plan, the file and what is wrong.
+
+#include "cli.hpp"
+
+#include <aobest/io/json.hpp>
+#include <aobest/sampling/set_point_ramp.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace aobest::bench {
+
+struct PlanFile {
+    std::map<std::string, std::string> metadata;
+    std::vector<SetPointRamp> controls;
+
+    [[nodiscard]] std::string meta(const std::string& key) const {
+        const auto at = metadata.find(key);
+        return at == metadata.end() ? std::string() : at->second;
+    }
+};
+
+[[nodiscard]] inline PlanFile read_plan_file(const std::string& path, const std::string& flag = "--plan") {
+    json::Value doc;
+    try {
+        doc = json::parse_file(path);
+    } catch (const json::ParseError& e) {
+        throw UsageError(flag + ": " + e.what());
+    }
+    auto refuse = [&](const std::string& why) { throw UsageError(flag + ": '" + path + "' " + why); };
+    PlanFile plan;
+    const json::Value* metadata = doc.find("metadata");
+    if (metadata == nullptr || !metadata->is_object()) refuse("has no \"metadata\" object (is it a plan's PREFIX.json?)");
+    for (const auto& [key, value] : std::get<json::Object>(metadata->data))
+        if (value.is_string()) plan.metadata[key] = std::get<std::string>(value.data);
+    const json::Value* controls = doc.find("controls");
+    if (controls == nullptr || !controls->is_array())
+        refuse("has no \"controls\" array: it was written before plans kept them; plan again with aobest-plan");
+    for (const json::Value& segment : std::get<json::Array>(controls->data)) {
+        const auto* entries = std::get_if<json::Array>(&segment.data);
+        if (entries == nullptr || entries->size() != 7)
+            refuse("line " + std::to_string(segment.line) + ": a control is 7 numbers (end twist, duration_s)");
+        SetPointRamp ramp;
+        for (std::size_t i = 0; i < 7; ++i) {
+            if (!(*entries)[i].is_number())
+                refuse("line " + std::to_string(segment.line) + ": a control is 7 numbers (end twist, duration_s)");
+            const double x = std::get<double>((*entries)[i].data);
+            if (i < 6) ramp.end_twist[static_cast<Eigen::Index>(i)] = x;
+            else ramp.duration_s = x;
+        }
+        plan.controls.push_back(ramp);
+    }
+    if (plan.controls.empty()) refuse("holds no controls");
+    for (const char* key : {"scene", "backend", "planner", "particles", "seed"})
+        if (plan.meta(key).empty()) refuse(std::string("has no metadata \"") + key + "\"");
+    return plan;
+}
+
+}  // namespace aobest::bench

@@ -1,0 +1,146 @@
+#pragma once
+// A plan replayed step by step for looking at it (aobest-view, --html): the
+// planning particles through the planning dynamics as the planner modelled
+// them, and fresh Monte-Carlo grasps through the rollout dynamics as
+// executed (evaluate_plan's grasps, seed and semantics), each sampled at a
+// rate. The replay is the dynamics' own propagate with its step trace on
+// (Workspace::trace_steps), so what is shown is what planning and
+// evaluation computed, knots and resets included.
+
+#include <aobest/aobest.hpp>
+#include <aobest/io/trajectory_export.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace aobest::bench {
+
+/// A belief traced through a plan, sampled at `rate_hz`.
+struct CloudTrace {
+    std::vector<double> times_s;              ///< per sample
+    std::vector<std::vector<Pose>> poses;     ///< [sample][particle]
+    /// per particle: the first sample at which it was no longer alive (as
+    /// modelled) or past the wrench limit (as executed), if any
+    std::vector<std::optional<std::size_t>> removed_at;
+    std::vector<double> mean_force_N;         ///< per sample: mean |f| of h over the particles still in
+    std::vector<double> spring_work_J;        ///< per sample: ∫ mean spring-work rate so far (the cost without its time floor)
+    ParticleBelief end;                       ///< the belief at the end of the plan
+};
+
+/// How a fresh grasp ended, under both readings (monte_carlo.hpp).
+enum class GraspOutcome { success, over_limit, outside_goal };
+
+struct FreshTrace {
+    CloudTrace cloud;
+    std::vector<GraspOutcome> strict;       ///< per grasp: the paper's reading
+    std::vector<GraspOutcome> as_executed;  ///< per grasp: the plan run to its end whatever the wrench
+};
+
+namespace view_detail {
+
+// Sample k of a plan of `steps` steps of `dt` at `rate_hz`: the step nearest
+// to k / rate, the last one included.
+[[nodiscard]] inline std::vector<std::size_t> sampled_steps(std::size_t steps, double dt, double rate_hz) {
+    std::vector<std::size_t> out;
+    const double end_s = static_cast<double>(steps) * dt;
+    for (std::size_t k = 0; static_cast<double>(k) / rate_hz <= end_s + 1e-9; ++k)
+        out.push_back(std::min(steps, static_cast<std::size_t>(std::llround(static_cast<double>(k) / rate_hz / dt))));
+    if (out.back() != steps) out.push_back(steps);
+    return out;
+}
+
+}  // namespace view_detail
+
+/// `belief` replayed through `controls` on `dynamics`; as executed, a
+/// particle keeps moving past the wrench limit and `removed_at` marks where
+/// the strict reading would have removed it.
+template <class Dynamics>
+CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const std::vector<SetPointRamp>& controls,
+                       double rate_hz, bool as_executed) {
+    const std::size_t n = belief.particle_count();
+    const double dt = dynamics.time_step();
+    std::size_t total = 0;
+    for (const SetPointRamp& u : controls) total += dynamics.steps_of(u.duration_s);
+    const std::vector<std::size_t> wanted = view_detail::sampled_steps(total, dt, rate_hz);
+    const WrenchLimits& limits = dynamics.params().limits;
+
+    CloudTrace trace;
+    trace.removed_at.assign(n, std::nullopt);
+    auto workspace = dynamics.make_workspace();
+    workspace.trace_steps(true);
+    if (as_executed) workspace.run_as_executed(n);
+    ParticleBelief next;
+    std::size_t step = 0;  // global step of the segment's first step
+    std::size_t sample = 0;
+    double work = 0.0;
+    for (std::size_t s = 0; s < controls.size(); ++s) {
+        dynamics.propagate(belief, controls[s], next, workspace);
+        const std::size_t steps = dynamics.steps_of(controls[s].duration_s);
+        const bool last_segment = s + 1 == controls.size();
+        // A segment's end knot is the next one's first step.
+        for (std::size_t k = 0; k < steps || (last_segment && k == steps); ++k) {
+            double force = 0.0;
+            double rate = 0.0;
+            std::size_t in = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const StepTrace& t = workspace.trace()[i * (steps + 1) + k];
+                const bool out = !t.alive || (as_executed && limits.exceeded(t.wrench));
+                if (out && !trace.removed_at[i]) trace.removed_at[i] = sample;
+                if (trace.removed_at[i]) continue;
+                force += t.wrench.template head<3>().norm();
+                rate += t.spring_rate_W;
+                ++in;
+            }
+            const double share = in > 0 ? 1.0 / static_cast<double>(in) : 0.0;
+            if (sample < wanted.size() && wanted[sample] == step + k) {
+                std::vector<Pose> poses(n);
+                for (std::size_t i = 0; i < n; ++i) poses[i] = workspace.trace()[i * (steps + 1) + k].pose;
+                trace.times_s.push_back(static_cast<double>(step + k) * dt);
+                trace.poses.push_back(std::move(poses));
+                trace.mean_force_N.push_back(force * share);
+                trace.spring_work_J.push_back(work);
+                ++sample;
+            }
+            if (k < steps) work += dt * rate * share;
+        }
+        step += steps;
+        std::swap(belief, next);
+    }
+    trace.end = std::move(belief);
+    return trace;
+}
+
+/// `fresh` grasps drawn as evaluate_plan draws them (the task's start
+/// distribution, i.i.d., `seed`), traced as executed, with each grasp's
+/// outcome under both readings.
+template <class Dynamics>
+FreshTrace trace_fresh_grasps(const Dynamics& dynamics, const AssemblyTask& task,
+                              const std::vector<SetPointRamp>& controls, std::size_t fresh, std::uint64_t seed,
+                              double rate_hz) {
+    const StartDistribution start = task.start_distribution();
+    Rng rng(seed);
+    ParticleBelief belief = sample_start_belief(start.set_point, start.noise, start.dof, fresh, rng,
+                                                BeliefSampling::independent, start.contact);
+    FreshTrace out;
+    out.cloud = trace_cloud(dynamics, std::move(belief), controls, rate_hz, /*as_executed=*/true);
+    const ParticleGoalBall goal(task.goal);
+    for (std::size_t i = 0; i < fresh; ++i) {
+        const bool assembled = goal.reached(out.cloud.end.particles[i]);
+        const bool within = !out.cloud.removed_at[i];
+        out.as_executed.push_back(assembled ? GraspOutcome::success : GraspOutcome::outside_goal);
+        out.strict.push_back(!within ? GraspOutcome::over_limit
+                                     : assembled ? GraspOutcome::success : GraspOutcome::outside_goal);
+    }
+    return out;
+}
+
+/// What a page of a plan shows over time.
+struct PlanReplay {
+    std::vector<TrajectorySample> set_points;  ///< the commanded set point, at the same rate
+    CloudTrace planning;                       ///< the planner's particles, as it modelled them
+    FreshTrace fresh;                          ///< fresh grasps as executed (none when not asked for)
+};
+
+}  // namespace aobest::bench
