@@ -4,7 +4,8 @@
 set -euo pipefail
 
 packages=(cmake g++ make pkg-config libeigen3-dev doctest-dev libbullet-dev libtinyobjloader-dev libsimbody-dev
-          libboost-dev libcli11-dev nlohmann-json3-dev libopenmpi-dev openmpi-bin zlib1g-dev python3-matplotlib)
+          libboost-dev libcli11-dev nlohmann-json3-dev libopenmpi-dev openmpi-bin zlib1g-dev python3-matplotlib
+          libjs-three chromium)
 
 missing=()
 for package in "${packages[@]}"; do

@@ -197,3 +197,27 @@ if(TARGET aobest-plan AND TARGET aobest-bench)
     add_subdirectory(bad_input)
 endif()
 add_subdirectory(fuzz)
+
+# A plan's page in a real browser (tests/viewer/browser_check.py): Debian's
+# chromium, headless, loads the page of a stored Peg-3D plan with no
+# JavaScript error, draws its particles, and two times differ on the screen
+# where the cloud moved; and the same check fails on a page broken on purpose.
+# Skipped (exit 77) where chromium is missing; .ci/run installs it.
+if(TARGET aobest-view AND TARGET aobest::bullet AND AOBEST_THREE_JS_DIR)
+    find_package(Python3 COMPONENTS Interpreter)
+    if(Python3_Interpreter_FOUND)
+        foreach(variant IN ITEMS browser_peg3d browser_fails_on_a_broken_page)
+            set(broken "")
+            if(variant STREQUAL "browser_fails_on_a_broken_page")
+                set(broken --break)
+            endif()
+            add_test(NAME viewer.${variant}
+                COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_check.py"
+                    --view $<TARGET_FILE:aobest-view> --plan "${CMAKE_CURRENT_SOURCE_DIR}/viewer/peg-3d-plan.json"
+                    --work "${CMAKE_CURRENT_BINARY_DIR}/viewer/${variant}" --fresh 5 --times 0,2 ${broken})
+            set_tests_properties(viewer.${variant} PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
+        endforeach()
+    endif()
+else()
+    message(STATUS "aobest: no viewer.* tests (need aobest-view with Bullet and libjs-three)")
+endif()

@@ -5,6 +5,7 @@
 
 #include "cli.hpp"
 
+#include <aobest/errors.hpp>
 #include <aobest/io/json.hpp>
 #include <aobest/sampling/set_point_ramp.hpp>
 
@@ -31,6 +32,8 @@ struct PlanFile {
         doc = json::parse_file(path);
     } catch (const json::ParseError& e) {
         throw UsageError(flag + ": " + e.what());
+    } catch (const InvalidInput& e) {  // the reader names scene files; this is a plan
+        throw UsageError(flag + ": " + e.message());
     }
     auto refuse = [&](const std::string& why) { throw UsageError(flag + ": '" + path + "' " + why); };
     PlanFile plan;

@@ -21,7 +21,7 @@ import subprocess
 import sys
 import time
 
-TOOLS = {"plan": "aobest-plan", "bench": "aobest-bench", "campaign": "aobest-campaign"}
+TOOLS = {"plan": "aobest-plan", "bench": "aobest-bench", "campaign": "aobest-campaign", "view": "aobest-view"}
 DEFAULT_COMMAND = "plan {scene} --time 30 --out {out}"
 HANG_GUARD_S = 10.0
 
