@@ -186,7 +186,7 @@ endif()
 # every figure drawn from what they write).
 find_package(Boost 1.74 CONFIG)
 if(Boost_FOUND)
-    aobest_add_test_executable(aobest-bench-tests harness/statistics.cpp harness/output_file.cpp)
+    aobest_add_test_executable(aobest-bench-tests harness/statistics.cpp harness/output_file.cpp harness/plan_trace.cpp)
     target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
     target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/harness")
 endif()
