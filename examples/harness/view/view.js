@@ -17,7 +17,7 @@
   };
   var OUTCOME_TEXT = {
     success: 'success: in the goal at rest',
-    'over-limit': 'removed at the wrench limit',
+    'over-limit': 'removed at the wrench limit (left there)',
     'outside-goal': 'ended outside the goal'
   };
 
@@ -160,16 +160,17 @@
   // --- panels ------------------------------------------------------------------
   function text(s) { return String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;'); }
   var m = data.metadata;
+  function percent(x) { return (100 * Number(x)).toFixed(1) + ' %'; }
   var rows = [
-    ['scene', m.scene], ['planner', m.planner], ['N (planning particles)', m.particles], ['seed', m.seed],
-    ['planned on', m.backend], ['replayed on', m.replayed_on],
-    ['cost (spring work + time)', m.cost ? Number(m.cost).toFixed(4) + ' J' : ''],
-    ['motion', m.duration_s ? Number(m.duration_s).toFixed(2) + ' s' : ''],
-    ['plan\'s rollout success', m.rollout_success ? (100 * Number(m.rollout_success)).toFixed(1) + ' % (strict)' : ''],
-    ['fresh grasps shown', m.fresh_grasps],
-    ['of which succeed', data.fresh ? m.fresh_success_strict + ' strict, ' + m.fresh_success_as_executed + ' as executed' : '']
+    ['scene', m.scene + ', ' + m.planner + ', N = ' + m.particles + ', seed ' + m.seed],
+    ['physics', 'planned on ' + m.backend + ', shown on ' + m.replayed_on],
+    ['plan', (m.cost ? 'cost ' + Number(m.cost).toFixed(4) + ' J (spring work + time), ' : '') +
+             (m.duration_s ? Number(m.duration_s).toFixed(2) + ' s' : '')],
+    ['success', m.rollout_success ? percent(m.rollout_success) + ' of its evaluation (strict)' : ''],
+    ['fresh', data.fresh ? m.fresh_grasps + ' grasps: ' + m.fresh_success_strict + ' succeed strict, ' +
+                           m.fresh_success_as_executed + ' as executed' : '']
   ];
-  document.getElementById('meta').innerHTML = '<table>' + rows.filter(function (r) { return r[1] !== undefined && r[1] !== ''; })
+  document.getElementById('meta').innerHTML = '<table>' + rows.filter(function (r) { return r[1] !== ''; })
     .map(function (r) { return '<tr><td>' + text(r[0]) + '</td><td>' + text(r[1]) + '</td></tr>'; }).join('') + '</table>';
 
   function swatch(color, label, hollow) {
@@ -178,14 +179,14 @@
       '"></span>' + text(label) + '</div>';
   }
   document.getElementById('legend').innerHTML = [
-    swatch(COLORS.part, 'planning particle (part pose)'),
+    swatch(COLORS.part, 'planning particle'),
     swatch(COLORS.goal, 'goal pose (ghost)', true),
-    swatch(COLORS.path, 'set-point path; axes: set point now'),
+    swatch(COLORS.path, 'set-point path, axes: set point'),
     swatch(COLORS.environment, 'environment'),
-    data.fresh ? swatch(COLORS.success, 'fresh grasp: ' + OUTCOME_TEXT.success, true) : '',
-    data.fresh ? swatch(COLORS['over-limit'], 'fresh grasp: ' + OUTCOME_TEXT['over-limit'] + ' (strict: left where removed)', true) : '',
-    data.fresh ? swatch(COLORS['outside-goal'], 'fresh grasp: ' + OUTCOME_TEXT['outside-goal'], true) : '',
-    '<div>units: metres, scene frame, z up; grid cells 10 mm</div>'
+    data.fresh ? swatch(COLORS.success, 'fresh: ' + OUTCOME_TEXT.success, true) : '',
+    data.fresh ? swatch(COLORS['over-limit'], 'fresh: ' + OUTCOME_TEXT['over-limit'], true) : '',
+    data.fresh ? swatch(COLORS['outside-goal'], 'fresh: ' + OUTCOME_TEXT['outside-goal'], true) : '',
+    '<div>metres, scene frame, z up; grid 10 mm</div>'
   ].join('');
 
   // The plot: mean |f| of the impedance wrench (N) and the spring work (J)
