@@ -4,7 +4,8 @@
 // The URL fragment sets the start: #t=1.5 (seconds, paused there),
 // &semantics=strict|as_executed, &fresh=0 (hide the fresh grasps).
 // #status reports to a headless browser: data-status "ok" once drawn, the
-// particles drawn, and the cloud's box on the screen.
+// particles drawn, the cloud's box on the screen and the time the page took
+// from navigation to its first frame.
 (function () {
   'use strict';
 
@@ -346,6 +347,7 @@
   if (status.dataset.status !== 'error') {
     status.dataset.status = 'ok';
     status.dataset.particlesExpected = String(data.planning.count);
+    status.dataset.loadMs = String(Math.round(performance.now()));  // navigation to the first drawn frame
     status.textContent = 'ok';
   }
   if (!paused) setPlaying(true);
