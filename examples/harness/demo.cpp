@@ -4,7 +4,7 @@
 // fresh rollouts drawn from the grasp uncertainty, prints a table of success
 // rates, cost and planning time, and writes the AO-B-EST plan with the best
 // rollout success as a 200 Hz set-point trajectory (PREFIX.csv, PREFIX.json)
-// and as a page that shows it in 3D (SCENE-demo.html, aobest-view).
+// and as a page that shows it in 3D (PREFIX.html, aobest-view).
 // Robust plans come from the particles: EST's plans only work for the grasp
 // they assumed.
 //
@@ -68,13 +68,12 @@ int run(int argc, char** argv) {
     app.add_option("--seed", seed, "base seed")->type_name("S")->check(whole_number())->capture_default_str();
     add_threads_flag(app, threads, "threads of each expansion's particles and of the rollouts");
     add_trajectory_flags(app, rate, prefix, "SCENE-demo");
-    add_page_flags(app, html, fresh, "SCENE-demo.html, when three.js is there");
+    add_page_flags(app, html, fresh, "PREFIX.html, when three.js is there");
     if (!app.read(argc, argv)) return 0;
     if (prefix.empty()) prefix = scene + "-demo";
     require_writable_prefix(prefix);
     // The page by default only where it can be written; asked for, it must be.
-    const bool page_asked = !html.empty();
-    if (!page_asked && pages_available()) html = scene + "-demo.html";
+    if (html.empty() && pages_available()) html = prefix + ".html";
     if (!html.empty()) require_writable_page(html);
 
     const auto runner = find_scene(scene, backend, on_threads(threads));

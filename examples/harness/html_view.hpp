@@ -39,6 +39,13 @@ struct PageSources {
 /// True when pages can be written (three.js was found at configure time).
 [[nodiscard]] inline bool pages_available(const PageSources& sources = {}) { return !sources.three_dir.empty(); }
 
+/// Refuses, naming `flag`, to write a page without three.js.
+inline void require_pages_available(const std::string& flag, const PageSources& sources = {}) {
+    if (!pages_available(sources))
+        throw UsageError(flag + ": three.js was not found when aobest was configured (Debian: libjs-three, "
+                                "bash cmake/install-deps.sh), so no page can be written");
+}
+
 inline constexpr double page_position_unit_m = 1e-4;  // 0.1 mm
 inline constexpr double page_quaternion_unit = 1e-4;
 
@@ -205,9 +212,7 @@ inline void require_inlinable(const std::string& script, const std::string& path
 /// The whole page as text.
 [[nodiscard]] inline std::string page_text(const Json& data, const std::string& title, const std::string& flag,
                                            const PageSources& sources = {}) {
-    if (!pages_available(sources))
-        throw UsageError(flag + ": three.js was not found when aobest was configured (Debian: libjs-three, "
-                                "bash cmake/install-deps.sh), so no page can be written");
+    require_pages_available(flag, sources);
     const std::vector<std::pair<std::string, std::string>> scripts{
         {"@THREE_JS@", sources.three_dir + "/three.min.js"},
         {"@ORBIT_CONTROLS_JS@", sources.three_dir + "/examples/js/controls/OrbitControls.js"},

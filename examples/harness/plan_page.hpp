@@ -28,10 +28,8 @@ inline void add_page_flags(CLI::App& app, std::string& html, std::size_t& fresh,
 
 /// Refuses, before planning, a page that could not be written.
 inline void require_writable_page(const std::string& html) {
+    require_pages_available("--html");
     require_writable(html, "--html");
-    if (!pages_available())
-        throw UsageError("--html: three.js was not found when aobest was configured (Debian: libjs-three, "
-                         "bash cmake/install-deps.sh), so no page can be written");
 }
 
 /// The plan whose page is written: its controls and how its planning
