@@ -10,6 +10,7 @@
 
 #include "cli.hpp"
 #include "lever_flags.hpp"
+#include "plan_file.hpp"
 #include "scenes.hpp"
 
 #include <aobest/io/json.hpp>
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -69,18 +71,9 @@ const json::Array& array(const json::Value& object, const std::string& key, cons
 std::vector<SetPointRamp> controls_of(const json::Value& query, const std::string& where) {
     std::vector<SetPointRamp> controls;
     for (const json::Value& segment : array(query, "controls", where)) {
-        const auto* entries = std::get_if<json::Array>(&segment.data);
-        if (entries == nullptr || entries->size() != 7)
-            throw UsageError("campaign file: " + where + ".controls holds a segment that is not 7 numbers");
-        SetPointRamp ramp;
-        for (std::size_t i = 0; i < 7; ++i) {
-            if (!(*entries)[i].is_number())
-                throw UsageError("campaign file: " + where + ".controls holds a segment that is not 7 numbers");
-            const double x = std::get<double>((*entries)[i].data);
-            if (i < 6) ramp.end_twist[static_cast<Eigen::Index>(i)] = x;
-            else ramp.duration_s = x;
-        }
-        controls.push_back(ramp);
+        const std::optional<SetPointRamp> ramp = control_from_json(segment);
+        if (!ramp) throw UsageError("campaign file: " + where + ".controls holds a segment that is not 7 numbers");
+        controls.push_back(*ramp);
     }
     return controls;
 }

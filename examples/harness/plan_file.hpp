@@ -1,6 +1,7 @@
 #pragma once
 // A plan as aobest-plan and the demo write it (PREFIX.json, trajectory
-// export): its metadata and its controls, enough to replay it exactly.
+// export): its metadata and its controls, enough to replay it exactly; and
+// the stored form of one control, shared with the campaign files.
 // Errors name --plan, the file and what is wrong.
 
 #include "cli.hpp"
@@ -11,10 +12,26 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace aobest::bench {
+
+/// One stored control, [vx, vy, vz, wx, wy, wz, duration_s] as plan files and
+/// campaign files write it; nothing when `segment` is not 7 numbers.
+[[nodiscard]] inline std::optional<SetPointRamp> control_from_json(const json::Value& segment) {
+    const auto* entries = std::get_if<json::Array>(&segment.data);
+    if (entries == nullptr || entries->size() != 7) return std::nullopt;
+    SetPointRamp ramp;
+    for (std::size_t i = 0; i < 7; ++i) {
+        if (!(*entries)[i].is_number()) return std::nullopt;
+        const double x = std::get<double>((*entries)[i].data);
+        if (i < 6) ramp.end_twist[static_cast<Eigen::Index>(i)] = x;
+        else ramp.duration_s = x;
+    }
+    return ramp;
+}
 
 struct PlanFile {
     std::map<std::string, std::string> metadata;
@@ -45,18 +62,9 @@ struct PlanFile {
     if (controls == nullptr || !controls->is_array())
         refuse("has no \"controls\" array: it was written before plans kept them; plan again with aobest-plan");
     for (const json::Value& segment : std::get<json::Array>(controls->data)) {
-        const auto* entries = std::get_if<json::Array>(&segment.data);
-        if (entries == nullptr || entries->size() != 7)
-            refuse("line " + std::to_string(segment.line) + ": a control is 7 numbers (end twist, duration_s)");
-        SetPointRamp ramp;
-        for (std::size_t i = 0; i < 7; ++i) {
-            if (!(*entries)[i].is_number())
-                refuse("line " + std::to_string(segment.line) + ": a control is 7 numbers (end twist, duration_s)");
-            const double x = std::get<double>((*entries)[i].data);
-            if (i < 6) ramp.end_twist[static_cast<Eigen::Index>(i)] = x;
-            else ramp.duration_s = x;
-        }
-        plan.controls.push_back(ramp);
+        const std::optional<SetPointRamp> ramp = control_from_json(segment);
+        if (!ramp) refuse("line " + std::to_string(segment.line) + ": a control is 7 numbers (end twist, duration_s)");
+        plan.controls.push_back(*ramp);
     }
     if (plan.controls.empty()) refuse("holds no controls");
     for (const char* key : {"scene", "backend", "planner", "particles", "seed"})
