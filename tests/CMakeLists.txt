@@ -40,6 +40,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/sampling/piecewise_linear_velocity.cpp
     unit/sampling/normal_quantile.cpp
     unit/belief/particle_belief.cpp
+    unit/belief/adopt_grasps.cpp
     unit/cost/spring_work.cpp
     unit/models/impedance.cpp
     unit/models/assembly_dynamics.cpp
@@ -148,6 +149,10 @@ endif()
 if(TARGET aobest-bench)
     aobest_add_expect_test(harness.refuses_held_out_with_ao_best EXIT nonzero MATCH "--held-out: checks est and best plans"
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner ao-best --held-out 10 --queries 1 --time 1)
+    aobest_add_expect_test(harness.refuses_adoption_without_best EXIT nonzero MATCH "--held-out-adopt: adopts failed grasps into B-EST's particles; needs --planner best"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner est --held-out 10 --held-out-adopt 2 --queries 1 --time 1)
+    aobest_add_expect_test(harness.refuses_adopting_more_than_the_particles EXIT nonzero MATCH "--held-out-adopt: 11 grasps cannot replace more than the 10 of --particles"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner best --particles 10 --held-out 10 --held-out-adopt 11 --queries 1 --time 1)
     aobest_add_expect_test(harness.refuses_shortcut_without_ao_best EXIT nonzero MATCH "--shortcut: shortcuts AO-B-EST's solutions between rounds"
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner best --shortcut 10 --queries 1 --time 1)
     aobest_add_expect_test(harness.refuses_unknown_eval_backend EXIT nonzero MATCH "--eval-backend: no scene 'toy-peg' on backend 'warp'"
@@ -186,7 +191,8 @@ endif()
 # every figure drawn from what they write).
 find_package(Boost 1.74 CONFIG)
 if(Boost_FOUND)
-    aobest_add_test_executable(aobest-bench-tests harness/statistics.cpp harness/output_file.cpp harness/plan_trace.cpp)
+    aobest_add_test_executable(aobest-bench-tests harness/statistics.cpp harness/output_file.cpp harness/plan_trace.cpp
+        harness/held_out_adoption.cpp)
     target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
     target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/harness")
 endif()

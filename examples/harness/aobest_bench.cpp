@@ -56,6 +56,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
     doc["held_out"] = options.held_out;
     doc["held_out_min_success"] = options.held_out_min_success;
     doc["held_out_z"] = options.held_out_z;
+    doc["held_out_adopt"] = options.held_out_adopt;
     doc["queries"] = Json::array();
     for (const auto& r : records) {
         Json q = query_json(r);
@@ -172,6 +173,12 @@ int run(int argc, char** argv) {
     levers.apply_to(options);
     if (options.held_out > 0 && options.planner == PlannerKind::ao_best)
         throw UsageError("--held-out: checks est and best plans; ao-best keeps improving its plan instead");
+    if (options.held_out_adopt > 0 && options.planner != PlannerKind::best)
+        throw UsageError("--held-out-adopt: adopts failed grasps into B-EST's particles; needs --planner best");
+    if (options.held_out_adopt > options.particles)
+        throw UsageError("--held-out-adopt: " + std::to_string(options.held_out_adopt) +
+                         " grasps cannot replace more than the " + std::to_string(options.particles) +
+                         " of --particles");
     if (options.shortcut_trials > 0 && options.planner != PlannerKind::ao_best)
         throw UsageError("--shortcut: shortcuts AO-B-EST's solutions between rounds; needs --planner ao-best");
     if (options.algorithm1 && options.batch_size > 1)

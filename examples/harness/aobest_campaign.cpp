@@ -197,6 +197,7 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
                      {"held_out", c.levers.held_out},
                      {"held_out_min_success", c.levers.held_out_min_success},
                      {"held_out_z", c.levers.held_out_z},
+                     {"held_out_adopt", c.levers.held_out_adopt},
                      {"shortcut_trials", c.levers.shortcut_trials}};
     doc["groups"] = Json::array();
     for (std::size_t g = 0; g < c.groups.size(); ++g) {

@@ -95,6 +95,7 @@ struct CampaignSpec {
     if (c.levers.held_out > 0)
         s << " held-out " << c.levers.held_out << " at " << c.levers.held_out_min_success << " z "
           << c.levers.held_out_z << ";";
+    if (c.levers.held_out_adopt > 0) s << " adopt " << c.levers.held_out_adopt << ";";
     if (c.levers.shortcut_trials > 0) s << " shortcut " << c.levers.shortcut_trials << ";";
     return s.str();
 }
@@ -284,6 +285,7 @@ private:
             options.held_out = c.levers.held_out;
             options.held_out_min_success = c.levers.held_out_min_success;
             options.held_out_z = c.levers.held_out_z;
+            options.held_out_adopt = c.levers.held_out_adopt;
         }
         if (group.planner == PlannerKind::ao_best) options.shortcut_trials = c.levers.shortcut_trials;
         return pack(runners(group.scene, c.backend, with_levers(group)).run(options, seed, {}));

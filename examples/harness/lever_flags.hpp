@@ -1,7 +1,8 @@
 #pragma once
 // The flags of the departures from the paper that aobest-bench and
 // aobest-campaign share: scene-file members replaced (`--set`), the held-out
-// check of B-EST's solutions and AO-x's shortcuts. Parsed in one place, so
+// check of B-EST's solutions (and the adoption of the grasps it fails) and
+// AO-x's shortcuts. Parsed in one place, so
 // both programs accept and refuse the same values with the same words.
 
 #include "cli.hpp"
@@ -22,6 +23,7 @@ struct LeverFlags {
     std::size_t held_out = 0;             ///< QueryOptions::held_out
     double held_out_min_success = 0.96;   ///< QueryOptions::held_out_min_success
     double held_out_z = 0.0;              ///< QueryOptions::held_out_z (from --held-out-confidence)
+    std::size_t held_out_adopt = 0;       ///< QueryOptions::held_out_adopt
     std::size_t shortcut_trials = 0;      ///< QueryOptions::shortcut_trials
 
     /// Puts the held-out check and the shortcuts into `options`.
@@ -29,6 +31,7 @@ struct LeverFlags {
         options.held_out = held_out;
         options.held_out_min_success = held_out_min_success;
         options.held_out_z = held_out_z;
+        options.held_out_adopt = held_out_adopt;
         options.shortcut_trials = shortcut_trials;
     }
 };
@@ -83,6 +86,15 @@ inline void add_lever_flags(CLI::App& app, LeverFlags& flags) {
                    "--held-out-min, instead of the rate itself (default: the rate)")
         ->type_name("C")
         ->check(fraction(true))
+        ->needs(held_out)
+        ->group(group);
+    app.add_option("--held-out-adopt", flags.held_out_adopt,
+                   "best: after a candidate fails the check, K of the held-out grasps it failed (the nearest the "
+                   "nominal grasp) replace the K planning grasps nearest it, and the tree restarts from that belief; "
+                   "each candidate is then checked on held-out grasps of its own (0 = off)")
+        ->type_name("K")
+        ->check(whole_number())
+        ->capture_default_str()
         ->needs(held_out)
         ->group(group);
     app.add_option("--shortcut", flags.shortcut_trials,

@@ -81,6 +81,11 @@ struct QueryOptions {
     /// > 0: pass on the Wilson lower bound at this many standard normal
     /// quantiles instead of the raw held-out rate (HeldOutRule::z)
     double held_out_z = 0.0;
+    /// with the check: after a rejected candidate, this many of the held-out
+    /// grasps it failed replace planning grasps in the next tree
+    /// (belief/adopt_grasps.hpp), and each candidate meets held-out grasps of
+    /// its own; 0 = off (the same held-out grasps for all, the same belief)
+    std::size_t held_out_adopt = 0;
     /// Evaluates the plans instead of the planning dynamics (cross-engine
     /// evaluation); empty = the planning dynamics.
     Evaluator evaluate_with;
@@ -131,7 +136,6 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     if (options.algorithm1) planning.planner = algorithm1(planning.planner);
     ParticleBelief start = task.start_belief(options.particles, seed, nominal);
     QueryRecord record;
-    for (std::size_t i = 0; i < start.particle_count(); ++i) record.planning_grasps.push_back(start.grasp_error(i));
     auto planner = make_best(dynamics, planning, std::move(start), seed);
     Termination stop(options.time_s, options.iterations > 0 ? options.iterations : Termination::unlimited_iterations);
     stop.stop_when(interrupt_requested);
@@ -146,17 +150,37 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
         if (!result.cost_history.empty()) record.iterations_to_first = result.cost_history.front().iterations;
         plan = std::move(result.best);
     } else if (options.held_out > 0) {
+        std::size_t checked = 0;
+        std::vector<Pose> failed;  // the held-out grasps the last candidate failed
         auto success_of = [&](const auto& candidate) {
-            const std::uint64_t check_seed = Rng::derive_seed(seed, 0x4E1D);
-            return (options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed,
-                                                            EvaluationSemantics::strict)
-                                       : evaluate_controls(dynamics, task, candidate.controls, options.held_out,
-                                                           check_seed, EvaluationSemantics::strict))
-                .success_rate();
+            // With adoption the failures join the next belief, so they must not
+            // judge the plans made with it: each candidate gets grasps of its own.
+            std::uint64_t check_seed = Rng::derive_seed(seed, 0x4E1D);
+            if (options.held_out_adopt > 0) check_seed = Rng::derive_seed(check_seed, checked);
+            ++checked;
+            const EvaluationResult check =
+                options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed,
+                                                        EvaluationSemantics::strict)
+                                   : evaluate_controls(dynamics, task, candidate.controls, options.held_out,
+                                                       check_seed, EvaluationSemantics::strict);
+            failed.clear();
+            for (const RolloutRecord& r : check.records)
+                if (!(r.assembled && !r.over_limit_segment)) failed.push_back(r.grasp_error);
+            return check.success_rate();
+        };
+        auto restart_after = [&](const auto& rejected) {
+            const ParticleBelief& root = rejected.beliefs.front();
+            if (options.held_out_adopt == 0 || !root.traits) {
+                planner.restart();
+            } else {
+                planner.restart(start_belief_from_traits(
+                    task.start, adopt_grasps(*root.traits, failed, task.noise, task.dof, options.held_out_adopt)));
+            }
         };
         auto result = plan_until_held_out_success(
             planner, stop, success_of,
-            HeldOutRule{.min_success = options.held_out_min_success, .z = options.held_out_z, .trials = options.held_out});
+            HeldOutRule{.min_success = options.held_out_min_success, .z = options.held_out_z, .trials = options.held_out},
+            restart_after);
         record.held_out_success = result.best_success;
         record.held_out_passed = result.passed;
         record.candidates = result.candidates;
@@ -169,6 +193,9 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
         record.iterations_to_first = plan.iterations;
     }
     record.solved = plan.solved();
+    // The grasps of the tree the plan came from (held-out adoption changes them).
+    const ParticleBelief& planned = record.solved ? plan.beliefs.front() : planner.start();
+    for (std::size_t i = 0; i < planned.particle_count(); ++i) record.planning_grasps.push_back(planned.grasp_error(i));
     record.iterations = planner.iterations();
     record.expansions = planner.stats();
     record.nodes = planner.node_count();

@@ -11,6 +11,7 @@
 #include "aobest/concepts/feasible_planner.hpp"
 #include "aobest/concepts/goal_region.hpp"
 
+#include "aobest/belief/adopt_grasps.hpp"
 #include "aobest/belief/grasp_noise.hpp"
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/cost/spring_work.hpp"

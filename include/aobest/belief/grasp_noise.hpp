@@ -85,6 +85,24 @@ namespace detail {
 
 }  // namespace detail
 
+/// A belief at rest around the set point `start`, one particle per entry of
+/// `traits`, each at the equilibrium of its own spring.
+[[nodiscard]] inline ParticleBelief start_belief_from_traits(const Pose& start, std::vector<ParticleTraits> traits) {
+    require_nonzero_count("particles", traits.size());
+    require_finite_entries("start.position", start.position);
+    require_finite_entries("start.orientation", start.orientation.coeffs());
+    ParticleBelief belief;
+    belief.set_point.pose = start;
+    belief.particles.reserve(traits.size());
+    for (const ParticleTraits& t : traits) {
+        Particle p;
+        p.pose = compose(start, t.grasp_error);
+        belief.particles.push_back(p);
+    }
+    belief.traits = std::make_shared<const std::vector<ParticleTraits>>(std::move(traits));
+    return belief;
+}
+
 /// A belief of `count` particles at rest around the set point `start`, with
 /// grasp errors drawn from `noise`, and then contact parameters from
 /// `contact` (none when it is empty), independently or stratified.
@@ -93,8 +111,6 @@ namespace detail {
                                                         BeliefSampling sampling = BeliefSampling::independent,
                                                         const ContactSpread& contact = {}) {
     require_nonzero_count("particles", count);
-    require_finite_entries("start.position", start.position);
-    require_finite_entries("start.orientation", start.orientation.coeffs());
     noise.validate();
     std::vector<Pose> grasps;
     if (sampling == BeliefSampling::stratified) {
@@ -104,19 +120,10 @@ namespace detail {
     }
     const std::vector<ContactMaterial> materials =
         draw_materials(contact, count, rng, sampling == BeliefSampling::stratified);
-    auto traits = std::make_shared<std::vector<ParticleTraits>>();
-    traits->reserve(count);
-    ParticleBelief belief;
-    belief.set_point.pose = start;
-    belief.particles.reserve(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        traits->push_back({grasps[i], materials[i]});
-        Particle p;
-        p.pose = compose(start, grasps[i]);
-        belief.particles.push_back(p);
-    }
-    belief.traits = std::move(traits);
-    return belief;
+    std::vector<ParticleTraits> traits;
+    traits.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) traits.push_back({grasps[i], materials[i]});
+    return start_belief_from_traits(start, std::move(traits));
 }
 
 /// The belief of standard EST: one particle with the nominal grasp.

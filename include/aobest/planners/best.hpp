@@ -199,6 +199,14 @@ public:
         refile();
     }
 
+    /// A restart from another start belief (adopt_grasps.hpp: the held-out
+    /// failures joining the planning grasps); the random stream carries on.
+    void restart(belief_type start) {
+        if (start.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
+        start_ = std::move(start);
+        restart();
+    }
+
     [[nodiscard]] std::size_t iterations() const noexcept { return iterations_; }
     [[nodiscard]] const ExpansionStats& stats() const noexcept { return stats_; }
     [[nodiscard]] std::size_t node_count() const noexcept { return tree_.size(); }

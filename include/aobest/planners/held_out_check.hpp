@@ -16,6 +16,10 @@
 // confidence (`HeldOutRule::z` > 0) a candidate passes when the lower end of
 // the Wilson score interval of its rate reaches `min_success`, not the raw
 // rate; candidates are then ranked by that lower end.
+//
+// After a rejected candidate the tree restarts from the same root, or, when
+// the caller says so (`restart_after`), from another belief: the grasps the
+// candidate failed may join the planning grasps (belief/adopt_grasps.hpp).
 
 #include "aobest/concepts/feasible_planner.hpp"
 #include "aobest/errors.hpp"
@@ -82,6 +86,21 @@ template <FeasiblePlanner Planner, class SuccessOf>
 HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& planner, Termination& stop,
                                                                        SuccessOf&& success_of,
                                                                        const HeldOutRule& rule) {
+    return plan_until_held_out_success(planner, stop, std::forward<SuccessOf>(success_of), rule,
+                                       [&planner](const auto&) { planner.restart(); });
+}
+
+/// As above, with `restart_after(rejected)` in place of `planner.restart()`
+/// after a candidate that does not pass: it must restart the tree, and may
+/// give it another start belief (adopt_grasps.hpp). It is called after
+/// `success_of` on the same candidate.
+template <FeasiblePlanner Planner, class SuccessOf, class RestartAfter>
+    requires std::invocable<SuccessOf&, const typename Planner::plan_type&> &&
+             std::invocable<RestartAfter&, const typename Planner::plan_type&>
+HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& planner, Termination& stop,
+                                                                       SuccessOf&& success_of,
+                                                                       const HeldOutRule& rule,
+                                                                       RestartAfter&& restart_after) {
     rule.validate();
     HeldOutResult<typename Planner::plan_type> result;
     double best_score = -1.0;
@@ -96,16 +115,18 @@ HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& 
             detail::refuse("held-out success", detail::describe(success), "must lie in [0, 1]");
         ++result.candidates;
         const double score = wilson_lower_bound(success, rule.trials, rule.z);
+        if (score >= rule.min_success) {  // every earlier candidate scored below it
+            result.best = std::move(candidate);
+            result.best_success = success;
+            result.passed = true;
+            break;
+        }
+        restart_after(std::as_const(candidate));
         if (score > best_score) {
             result.best = std::move(candidate);
             result.best_success = success;
             best_score = score;
         }
-        if (best_score >= rule.min_success) {
-            result.passed = true;
-            break;
-        }
-        planner.restart();
     }
     return result;
 }

@@ -108,3 +108,38 @@ TEST_CASE("Held-out check with a confidence: a candidate passes on the Wilson lo
                                                      HeldOutRule{.min_success = 0.9, .z = 1.645, .trials = 0}),
                          doctest::Contains("held_out.trials"), InvalidInput);
 }
+
+TEST_CASE("Held-out check: a rejected candidate's restart may plan from another belief") {
+    const FreeSpaceTask fs;
+    auto planner = fs.planner(7);
+    const ParticleBelief first_start = planner.start();
+    // The second tree plans with the grasps of another draw.
+    const ParticleBelief other = fs.task.start_belief(4, 99);
+    Termination stop = Termination::after_iterations(40000);
+    std::size_t k = 0, restarts = 0;
+    std::vector<const void*> roots;  // the traits table each candidate was planned with
+    const auto result = plan_until_held_out_success(
+        planner, stop,
+        [&](const auto& plan) {
+            roots.push_back(plan.beliefs.front().traits.get());
+            return k++ == 0 ? 0.5 : 1.0;
+        },
+        HeldOutRule{.min_success = 0.95},
+        [&](const auto& rejected) {
+            ++restarts;
+            CHECK(rejected.beliefs.front().traits == first_start.traits);
+            planner.restart(other);
+        });
+    REQUIRE(result.passed);
+    CHECK(result.candidates == 2);
+    CHECK(restarts == 1);  // after the rejected candidate only
+    REQUIRE(roots.size() == 2);
+    CHECK(roots[0] == first_start.traits.get());
+    CHECK(roots[1] == other.traits.get());
+    CHECK(planner.tree()[0].belief.traits == other.traits);
+    CHECK(bitwise_equal(result.best.beliefs.front(), other));
+    CHECK(ParticleGoalBall(fs.task.goal).contains(result.best.beliefs.back()));
+
+    ParticleBelief empty;
+    CHECK_THROWS_WITH_AS(planner.restart(empty), doctest::Contains("start.particles"), InvalidInput);
+}

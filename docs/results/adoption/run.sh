@@ -1,0 +1,29 @@
+#!/bin/bash
+# Held-out failures adopted into the planning belief (--held-out-adopt),
+# each row beside the row without it on the same seeds. Every run is on an
+# expansion budget (--time 900 is only a cap), so its trees and plans do not
+# depend on the machine's load; two runs share the machine, one thread each.
+# Each output file here is headed by its command.
+#   docs/results/adoption/run.sh ROW...    (rows: the names below)
+cd "$(dirname "$0")/../../.."
+B=build/examples/aobest-bench
+O=docs/results/adoption
+peg3d="--scene peg-3d --backend bullet --planner best --particles 12 --queries 20 --rollouts 200 --time 900 --max-expansions 18000"
+fived="--backend bullet --planner best --particles 10 --queries 10 --rollouts 200 --time 900 --max-expansions 30000"
+run() {
+  local name=$1; shift
+  { echo "\$ aobest-bench $* --threads 1 --json $O/$name.json"; $B "$@" --threads 1 --json $O/$name.json; } > $O/$name.txt 2>&1
+}
+for row in "$@"; do
+  case $row in
+    peg3d-n12-heldout50-18k)        run $row $peg3d --held-out 50 --held-out-min 0.96 ;;
+    peg3d-n12-heldout50-adopt3-18k) run $row $peg3d --held-out 50 --held-out-min 0.96 --held-out-adopt 3 ;;
+    peg3d-n12-noise1.3-wilson-adopt3-18k)
+      run $row $peg3d --set planner.noise_scale=1.3 --held-out 50 --held-out-min 0.96 --held-out-confidence 0.95 --held-out-adopt 3 ;;
+    peg-5d-heldout50-30k)           run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 ;;
+    peg-5d-heldout50-adopt3-30k)    run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 ;;
+    puzzle-5d-heldout50-30k)        run $row --scene puzzle-5d $fived --held-out 50 --held-out-min 0.96 ;;
+    puzzle-5d-heldout50-adopt3-30k) run $row --scene puzzle-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 ;;
+    *) echo "unknown row $row" >&2; exit 2 ;;
+  esac
+done
