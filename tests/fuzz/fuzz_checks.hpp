@@ -486,6 +486,11 @@ inline void expect_usable(const SceneFile& scene) {
            "contact.solver_iterations is " + std::to_string(scene.contact.solver_iterations) + " (documented >= 1)");
     require_positive("contact.part_facet_m", scene.contact.part_facet_m);
     require_positive("contact.environment_facet_m", scene.contact.environment_facet_m);
+    const ContactSettings& c = scene.contact;
+    if (c.elastic_modulus_Pa) require_positive("contact.elastic_modulus_Pa", *c.elastic_modulus_Pa);
+    if (c.layer_thickness_m) require_positive("contact.layer_thickness_m", *c.layer_thickness_m);
+    if (c.dissipation_s_per_m) require_non_negative("contact.dissipation_s_per_m", *c.dissipation_s_per_m);
+    if (c.transition_speed_mps) require_positive("contact.transition_speed_mps", *c.transition_speed_mps);
     expect(scene.particles >= 1, "planner.particles is 0");
     require_positive("planner.time_budget_s", scene.time_budget_s);
     require_positive("planner.time_rate_W", task.time_rate_W);

@@ -36,6 +36,12 @@ struct ContactSettings {
     int solver_iterations = 10;   ///< constraint solver iterations (Bullet), >= 1
     double part_facet_m = 0.005;        ///< mesh density of the part's boxes (Simbody), > 0
     double environment_facet_m = 0.01;  ///< mesh density of the environment's boxes (Simbody), > 0
+    /// Simbody's compliant contact (backends/simbody/simbody_engine.hpp,
+    /// `ContactParams`); unset: that backend's defaults.
+    std::optional<double> elastic_modulus_Pa;    ///< elastic-foundation modulus E, > 0
+    std::optional<double> layer_thickness_m;     ///< elastic layer on each surface, > 0
+    std::optional<double> dissipation_s_per_m;   ///< Hunt-Crossley dissipation, >= 0
+    std::optional<double> transition_speed_mps;  ///< slip speed below which friction is viscous, > 0
 };
 
 /// A mesh file placed in the part's or the environment's frame; its pieces
@@ -138,6 +144,14 @@ public:
             if (!v->is_number()) fail(field(key), *v, "must be a number");
             out = std::get<double>(v->data);
         }
+    }
+
+    /// A number left unset when the key is absent.
+    void number(const std::string& key, std::optional<double>& out) {
+        if (value_.find(key) == nullptr) return;
+        double value = 0.0;
+        number(key, value);
+        out = value;
     }
 
     /// A whole number in [0, max]; larger ones are refused as written, before
@@ -293,6 +307,8 @@ inline constexpr double max_torque_Nm = 1e4;
 inline constexpr double max_friction = 10.0;
 inline constexpr double max_contact_stiffness_N_per_m = 1e9;  ///< contact_spread
 inline constexpr double max_contact_damping_Ns_per_m = 1e7;
+inline constexpr double max_elastic_modulus_Pa = 1.2e12;  ///< diamond's
+inline constexpr double max_dissipation_s_per_m = 1e4;
 inline constexpr double max_time_rate_W = 1e6;
 inline constexpr double max_cost_cells = 1e6;
 inline constexpr double max_rotation_sigma_rad = 3.15;  ///< pi, rounded up
@@ -397,6 +413,14 @@ inline void require_plausible(const SceneFile& scene) {
     if (spread.damping_Ns_per_m)
         require_magnitude_at_most("contact_spread.damping_Ns_per_m.max", spread.damping_Ns_per_m->max,
                                   lim::max_contact_damping_Ns_per_m);
+    const ContactSettings& c = scene.contact;
+    if (c.elastic_modulus_Pa)
+        require_magnitude_at_most("contact.elastic_modulus_Pa", *c.elastic_modulus_Pa, lim::max_elastic_modulus_Pa);
+    if (c.layer_thickness_m) require_magnitude_at_most("contact.layer_thickness_m", *c.layer_thickness_m, lim::max_length_m);
+    if (c.dissipation_s_per_m)
+        require_magnitude_at_most("contact.dissipation_s_per_m", *c.dissipation_s_per_m, lim::max_dissipation_s_per_m);
+    if (c.transition_speed_mps)
+        require_magnitude_at_most("contact.transition_speed_mps", *c.transition_speed_mps, lim::max_speed_mps);
 }
 
 // Gives `value` and everything in it the line `line`.
@@ -514,6 +538,10 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     scene.contact.solver_iterations = static_cast<int>(iterations);
     contact.number("part_facet_m", scene.contact.part_facet_m);
     contact.number("environment_facet_m", scene.contact.environment_facet_m);
+    contact.number("elastic_modulus_Pa", scene.contact.elastic_modulus_Pa);
+    contact.number("layer_thickness_m", scene.contact.layer_thickness_m);
+    contact.number("dissipation_s_per_m", scene.contact.dissipation_s_per_m);
+    contact.number("transition_speed_mps", scene.contact.transition_speed_mps);
     contact.finish();
     auto sampler = root.object("sampler", empty);
     sampler.number("max_linear_speed_mps", task.sampler.max_linear_speed_mps);
@@ -584,6 +612,11 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
         require_nonzero_count("contact.solver_iterations", iterations);
         require_positive("contact.part_facet_m", scene.contact.part_facet_m);
         require_positive("contact.environment_facet_m", scene.contact.environment_facet_m);
+        const ContactSettings& c = scene.contact;
+        if (c.elastic_modulus_Pa) require_positive("contact.elastic_modulus_Pa", *c.elastic_modulus_Pa);
+        if (c.layer_thickness_m) require_positive("contact.layer_thickness_m", *c.layer_thickness_m);
+        if (c.dissipation_s_per_m) require_non_negative("contact.dissipation_s_per_m", *c.dissipation_s_per_m);
+        if (c.transition_speed_mps) require_positive("contact.transition_speed_mps", *c.transition_speed_mps);
         require_nonzero_count("planner.particles", scene.particles);
         require_positive("planner.time_budget_s", scene.time_budget_s);
         require_finite_entries("start.position_m", task.start.position);

@@ -24,6 +24,13 @@ const std::vector<FieldRow<Model>> rows{
      becomes(0.0025)},
     {"contact.environment_facet_m", "0.005",
      [](const Model& m) { return m.scene().contact.environment_facet_edge_m; }, becomes(0.005)},
+    {"contact.elastic_modulus_Pa", "3e7", [](const Model& m) { return m.scene().contact.stiffness_Pa; }, becomes(3e7)},
+    {"contact.layer_thickness_m", "0.0005", [](const Model& m) { return m.scene().contact.layer_thickness_m; },
+     becomes(0.0005)},
+    {"contact.dissipation_s_per_m", "2", [](const Model& m) { return m.scene().contact.dissipation_s_per_m; },
+     becomes(2.0)},
+    {"contact.transition_speed_mps", "0.001",
+     [](const Model& m) { return m.scene().contact.transition_velocity_mps; }, becomes(0.001)},
 };
 
 }  // namespace

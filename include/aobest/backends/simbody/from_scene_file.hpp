@@ -1,7 +1,7 @@
 #pragma once
 // A Simbody scene from a scene file (io/scene_file.hpp): boxes only; the
-// file's friction and mesh densities, the compliant-contact defaults
-// otherwise.
+// file's friction, mesh densities and what it sets of the compliant contact,
+// the defaults of `ContactParams` otherwise.
 
 #include "aobest/backends/simbody/simbody_engine.hpp"
 #include "aobest/io/scene_file.hpp"
@@ -23,6 +23,11 @@ namespace aobest::simbody {
     scene.contact.friction = file.contact.friction;
     scene.contact.object_facet_edge_m = file.contact.part_facet_m;
     scene.contact.environment_facet_edge_m = file.contact.environment_facet_m;
+    const ContactSettings& c = file.contact;
+    if (c.elastic_modulus_Pa) scene.contact.stiffness_Pa = *c.elastic_modulus_Pa;
+    if (c.layer_thickness_m) scene.contact.layer_thickness_m = *c.layer_thickness_m;
+    if (c.dissipation_s_per_m) scene.contact.dissipation_s_per_m = *c.dissipation_s_per_m;
+    if (c.transition_speed_mps) scene.contact.transition_velocity_mps = *c.transition_speed_mps;
     return scene;
 }
 
