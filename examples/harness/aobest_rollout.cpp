@@ -3,10 +3,11 @@
 // success. With the file's own evaluation (same backend, rollouts and scene)
 // it reproduces the stored counts, and exits 1 where it does not; with --set
 // it asks what a change of the executing model (a finer Simbody mesh, a
-// friction) does to the same plans.
+// friction) does to the same plans, and with --hold what judging them later
+// does (the robot holding the plan's last set point S seconds more).
 //
 //   aobest-rollout docs/results/table1-spread.json.gz --line peg-5d/ao-best --evaluation simbody-100
-//                  [--backend B] [--rollouts M] [--set MEMBER=JSON ...] [--threads T]
+//                  [--backend B] [--rollouts M] [--set MEMBER=JSON ...] [--hold S] [--threads T]
 
 #include "cli.hpp"
 #include "lever_flags.hpp"
@@ -87,6 +88,7 @@ int run(int argc, char** argv) {
     std::string evaluation;
     std::string backend;
     std::size_t rollouts = 0;
+    double hold_s = 0.0;
     std::vector<std::pair<std::string, std::string>> extra;
     std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
     app.add_option("CAMPAIGN.json[.gz]", path, "a campaign's JSON file, gzip-compressed or not")->required();
@@ -104,6 +106,11 @@ int run(int argc, char** argv) {
     add_set_flag(app, extra,
                  "replace a member of the scene file the rollouts run (repeatable), on top of the campaign's own "
                  "--set for lines other than EST's");
+    app.add_option("--hold", hold_s,
+                   "judge each rollout S seconds after the plan's end, the set point held where the plan left it "
+                   "(a whole multiple of the scene's time step; default: at the plan's end, as the paper does)")
+        ->type_name("S")
+        ->check(positive_number());
     add_threads_flag(app, threads, "threads of the rollouts");
     if (!app.read(argc, argv)) return 0;
 
@@ -151,7 +158,11 @@ int run(int argc, char** argv) {
     settings.without_contact_spread = backend != text(doc, "backend", "the file");
     const auto runner = find_scene(scene, backend, settings);
     if (!runner) throw UsageError("--backend: no scene '" + scene + "' on backend '" + backend + "' in this build");
-    const bool as_stored = backend == stored_backend && rollouts == stored_rollouts && extra.empty();
+    if (const double steps = hold_s / runner->time_step_s;
+        hold_s > 0.0 && (std::round(steps) < 1.0 || std::abs(steps - std::round(steps)) > 1e-9 * steps))
+        throw UsageError("--hold: value " + aobest::detail::describe(hold_s) + " must be a whole multiple of the " +
+                         scene + " scene's time step " + aobest::detail::describe(runner->time_step_s) + " s");
+    const bool as_stored = backend == stored_backend && rollouts == stored_rollouts && extra.empty() && hold_s == 0.0;
 
     const double file_seed = number(doc, "seed", "the file");
     if (!(file_seed >= 0.0 && file_seed <= 9007199254740992.0 && file_seed == std::floor(file_seed)))
@@ -164,7 +175,9 @@ int run(int argc, char** argv) {
         const std::string where = line + " query " + std::to_string(q);
         const json::Value* selected = queries[q].find("selected");
         if (!(selected != nullptr && selected->is_bool() && std::get<bool>(selected->data))) continue;
-        const EvaluationResult r = runner->evaluate(controls_of(queries[q], where), rollouts,
+        std::vector<SetPointRamp> controls = controls_of(queries[q], where);
+        if (hold_s > 0.0) controls.push_back({Twist::Zero(), hold_s});
+        const EvaluationResult r = runner->evaluate(controls, rollouts,
                                                     evaluation_seed(query_seed(base_seed, g, q), e),
                                                     EvaluationSemantics::both);
         const auto stored = [&](const char* key) {
@@ -182,8 +195,9 @@ int run(int argc, char** argv) {
         executed += r.successes_as_executed;
     }
     if (plans == 0) throw UsageError("--line: " + line + " has no selected plan in " + path);
-    std::printf("%s on %s, %zu plans, %zu rollouts: %.1f %% strict, %.1f %% as executed\n", line.c_str(),
-                backend.c_str(), plans, total, 100.0 * static_cast<double>(strict) / static_cast<double>(total),
+    const std::string held = hold_s > 0.0 ? ", held " + aobest::detail::describe(hold_s) + " s after the plan" : "";
+    std::printf("%s on %s%s, %zu plans, %zu rollouts: %.1f %% strict, %.1f %% as executed\n", line.c_str(),
+                backend.c_str(), held.c_str(), plans, total, 100.0 * static_cast<double>(strict) / static_cast<double>(total),
                 100.0 * static_cast<double>(executed) / static_cast<double>(total));
     if (!as_stored) return 0;
     // The same plans, grasps and engine: anything else is a bug in the replay.

@@ -58,7 +58,17 @@ if(TARGET aobest-rollout)
     aobest_add_expect_test(campaign.rollout_refuses_an_unknown_line EXIT nonzero
         MATCH "--line: value 'peg-9d/est' is not a line of"
         COMMAND $<TARGET_FILE:aobest-rollout> "${results}/table1.json" --line peg-9d/est)
-    set_tests_properties(campaign.rollout_reproduces_stored campaign.rollout_refuses_an_unknown_line PROPERTIES
+    # Judged later: the plans held 0.5 s more, so no longer "as stored"; a hold off the step is refused.
+    aobest_add_expect_test(campaign.rollout_with_a_hold EXIT 0
+        MATCH "rail-3d/est on simbody, held 0.5 s after the plan, [0-9]+ plans, [0-9]+ rollouts"
+        COMMAND $<TARGET_FILE:aobest-rollout> "${results}/table1.json" --line rail-3d/est --evaluation simbody-5
+            --hold 0.5)
+    aobest_add_expect_test(campaign.rollout_refuses_a_hold_off_the_step EXIT nonzero
+        MATCH "--hold: value 5e-04 must be a whole multiple of the rail-3d scene's time step 0.001 s"
+        COMMAND $<TARGET_FILE:aobest-rollout> "${results}/table1.json" --line rail-3d/est --evaluation simbody-5
+            --hold 0.0005)
+    set_tests_properties(campaign.rollout_reproduces_stored campaign.rollout_refuses_an_unknown_line
+        campaign.rollout_with_a_hold campaign.rollout_refuses_a_hold_off_the_step PROPERTIES
         FIXTURES_REQUIRED campaign_results)
 endif()
 
