@@ -16,11 +16,25 @@ for row in "$@"; do
                         --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 ;;
     peg-5d-nominal)   run $row --line peg-5d/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
                         --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 ;;
-    rail-3d-nominal-bullet|peg-5d-nominal-bullet)
+    puzzle-5d-nominal) run $row --line puzzle-5d/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
+                        --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 ;;
+    rail-3d-nominal-bullet|peg-5d-nominal-bullet|puzzle-5d-nominal-bullet)
                       run $row --line ${row%-nominal-bullet}/ao-best --evaluation bullet-100 --rollouts 1 --threads 1 \
                         --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --set 'contact_spread={}' ;;
     peg-5d-nominal-hold2) run $row --line peg-5d/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
                         --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --hold 2 ;;
+    rail-3d-nominal-step0.25ms) run $row --line rail-3d/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
+                        --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --set time_step_s=0.00025 ;;
+    rail-3d-nominal-E3e7-step0.25ms|peg-5d-nominal-E3e7-step0.25ms|puzzle-5d-nominal-E3e7-step0.25ms)
+                      run $row --line ${row%-nominal-E3e7-step0.25ms}/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
+                        --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --set time_step_s=0.00025 \
+                        --set contact.elastic_modulus_Pa=3e7 ;;
+    peg-5d-nominal-E3e7-step0.25ms-hold2) run $row --line peg-5d/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
+                        --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --set time_step_s=0.00025 \
+                        --set contact.elastic_modulus_Pa=3e7 --hold 2 ;;
+    rail-3d-nominal-E3e8-step0.1ms) run $row --line rail-3d/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
+                        --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --set time_step_s=0.0001 \
+                        --set contact.elastic_modulus_Pa=3e8 ;;
     rail-3d-step0.25ms) run $row --line rail-3d/ao-best --evaluation simbody-100 --rollouts 10 --threads 1 \
                         --set time_step_s=0.00025 ;;
     rail-3d-E3e7-step0.25ms) run $row --line rail-3d/ao-best --evaluation simbody-100 --rollouts 10 --threads 1 \
