@@ -158,8 +158,7 @@ int run(int argc, char** argv) {
     settings.without_contact_spread = backend != text(doc, "backend", "the file");
     const auto runner = find_scene(scene, backend, settings);
     if (!runner) throw UsageError("--backend: no scene '" + scene + "' on backend '" + backend + "' in this build");
-    if (const double steps = hold_s / runner->time_step_s;
-        hold_s > 0.0 && (std::round(steps) < 1.0 || std::abs(steps - std::round(steps)) > 1e-9 * steps))
+    if (hold_s > 0.0 && !whole_steps(hold_s, runner->time_step_s))
         throw UsageError("--hold: value " + aobest::detail::describe(hold_s) + " must be a whole multiple of the " +
                          scene + " scene's time step " + aobest::detail::describe(runner->time_step_s) + " s");
     const bool as_stored = backend == stored_backend && rollouts == stored_rollouts && extra.empty() && hold_s == 0.0;

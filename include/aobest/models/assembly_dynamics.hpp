@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -177,11 +178,11 @@ public:
     [[nodiscard]] std::size_t steps_of(double duration_s) const {
         const double dt = engine_.time_step();
         require_positive("control.duration_s", duration_s);
-        const double n = std::round(duration_s / dt);
-        if (n < 1.0 || std::abs(n * dt - duration_s) > 1e-9 * std::max(1.0, duration_s))
+        const std::optional<std::size_t> n = whole_steps(duration_s, dt);
+        if (!n)
             detail::refuse("control.duration_s", detail::describe(duration_s),
                            "must be a positive whole multiple of the time step " + detail::describe(dt) + " s");
-        return static_cast<std::size_t>(n);
+        return *n;
     }
 
     SegmentOutcome propagate(const ParticleBelief& from, const SetPointRamp& control, ParticleBelief& to,

@@ -115,17 +115,17 @@ HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& 
             detail::refuse("held-out success", detail::describe(success), "must lie in [0, 1]");
         ++result.candidates;
         const double score = wilson_lower_bound(success, rule.trials, rule.z);
-        if (score >= rule.min_success) {  // every earlier candidate scored below it
-            result.best = std::move(candidate);
-            result.best_success = success;
-            result.passed = true;
-            break;
-        }
-        restart_after(std::as_const(candidate));
+        // Every earlier candidate scored below min_success, so a passing one is also the best.
+        const bool passes = score >= rule.min_success;
+        if (!passes) restart_after(std::as_const(candidate));
         if (score > best_score) {
             result.best = std::move(candidate);
             result.best_success = success;
             best_score = score;
+        }
+        if (passes) {
+            result.passed = true;
+            break;
         }
     }
     return result;

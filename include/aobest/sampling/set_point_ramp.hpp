@@ -7,10 +7,22 @@
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/geometry/pose.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace aobest {
+
+/// How many steps of `dt` make `duration_s`, when it is a positive whole
+/// multiple of `dt` (to 1e-9 of the duration, or of 1 s below it); nothing
+/// otherwise. The one rule for a segment's length.
+[[nodiscard]] inline std::optional<std::size_t> whole_steps(double duration_s, double dt) {
+    const double n = std::round(duration_s / dt);
+    if (!(n >= 1.0) || !(std::abs(n * dt - duration_s) <= 1e-9 * std::max(1.0, duration_s))) return std::nullopt;
+    return static_cast<std::size_t>(n);
+}
 
 struct SetPointRamp {
     Twist end_twist = Twist::Zero();  ///< set-point twist at the end of the segment [m/s; rad/s]
