@@ -57,6 +57,8 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
     doc["held_out_min_success"] = options.held_out_min_success;
     doc["held_out_z"] = options.held_out_z;
     doc["held_out_adopt"] = options.held_out_adopt;
+    doc["held_out_replay"] = options.held_out_replay;
+    doc["held_out_reading"] = to_string(options.held_out_reading);
     doc["queries"] = Json::array();
     for (const auto& r : records) {
         Json q = query_json(r);
@@ -170,6 +172,7 @@ int run(int argc, char** argv) {
         return 0;
     }
     if (!json_path.empty()) require_writable(json_path, "--json");
+    levers.check();
     levers.apply_to(options);
     if (options.held_out > 0 && options.planner == PlannerKind::ao_best)
         throw UsageError("--held-out: checks est and best plans; ao-best keeps improving its plan instead");

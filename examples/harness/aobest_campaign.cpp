@@ -198,6 +198,8 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
                      {"held_out_min_success", c.levers.held_out_min_success},
                      {"held_out_z", c.levers.held_out_z},
                      {"held_out_adopt", c.levers.held_out_adopt},
+                     {"held_out_replay", c.levers.held_out_replay},
+                     {"held_out_reading", to_string(c.levers.held_out_reading)},
                      {"shortcut_trials", c.levers.shortcut_trials}};
     doc["groups"] = Json::array();
     for (std::size_t g = 0; g < c.groups.size(); ++g) {
@@ -410,6 +412,7 @@ int run(int argc, char** argv, const Cluster& cluster) {
     if (time_s > 0.0) campaign.time_s = time_s;
     campaign.iterations = iterations;
     campaign.seed = seed;
+    levers.check();
     campaign.levers = levers;
     const auto has_lines_of = [&](PlannerKind kind) {
         return std::any_of(campaign.groups.begin(), campaign.groups.end(),

@@ -96,6 +96,9 @@ struct CampaignSpec {
         s << " held-out " << c.levers.held_out << " at " << c.levers.held_out_min_success << " z "
           << c.levers.held_out_z << ";";
     if (c.levers.held_out_adopt > 0) s << " adopt " << c.levers.held_out_adopt << ";";
+    if (c.levers.held_out_replay) s << " replay;";
+    if (c.levers.held_out_reading != EvaluationSemantics::strict)
+        s << " held-out reading " << to_string(c.levers.held_out_reading) << ";";
     if (c.levers.shortcut_trials > 0) s << " shortcut " << c.levers.shortcut_trials << ";";
     return s.str();
 }
@@ -281,12 +284,7 @@ private:
         options.time_s = c.time_s;
         options.iterations = c.iterations;
         // Each line takes the departures that apply to its planner; EST none.
-        if (group.planner == PlannerKind::best) {
-            options.held_out = c.levers.held_out;
-            options.held_out_min_success = c.levers.held_out_min_success;
-            options.held_out_z = c.levers.held_out_z;
-            options.held_out_adopt = c.levers.held_out_adopt;
-        }
+        if (group.planner == PlannerKind::best) c.levers.apply_held_out_to(options);
         if (group.planner == PlannerKind::ao_best) options.shortcut_trials = c.levers.shortcut_trials;
         return pack(runners(group.scene, c.backend, with_levers(group)).run(options, seed, {}));
     }

@@ -24,14 +24,30 @@ struct LeverFlags {
     double held_out_min_success = 0.96;   ///< QueryOptions::held_out_min_success
     double held_out_z = 0.0;              ///< QueryOptions::held_out_z (from --held-out-confidence)
     std::size_t held_out_adopt = 0;       ///< QueryOptions::held_out_adopt
+    bool held_out_replay = false;         ///< QueryOptions::held_out_replay
+    EvaluationSemantics held_out_reading = EvaluationSemantics::strict;  ///< QueryOptions::held_out_reading
     std::size_t shortcut_trials = 0;      ///< QueryOptions::shortcut_trials
 
-    /// Puts the held-out check and the shortcuts into `options`.
-    void apply_to(QueryOptions& options) const {
+    /// Refuses what the flags cannot mean together, in both programs' words.
+    void check() const {
+        if (held_out_replay && held_out_adopt == 0)
+            throw UsageError("--held-out-replay: replays a rejected plan for the grasps adopted into the next tree; "
+                             "needs --held-out-adopt K > 0");
+    }
+
+    /// Puts the held-out check (and its adoption) into `options`.
+    void apply_held_out_to(QueryOptions& options) const {
         options.held_out = held_out;
         options.held_out_min_success = held_out_min_success;
         options.held_out_z = held_out_z;
         options.held_out_adopt = held_out_adopt;
+        options.held_out_replay = held_out_replay;
+        options.held_out_reading = held_out_reading;
+    }
+
+    /// Puts the held-out check and the shortcuts into `options`.
+    void apply_to(QueryOptions& options) const {
+        apply_held_out_to(options);
         options.shortcut_trials = shortcut_trials;
     }
 };
@@ -88,13 +104,25 @@ inline void add_lever_flags(CLI::App& app, LeverFlags& flags) {
         ->check(fraction(true))
         ->needs(held_out)
         ->group(group);
-    app.add_option("--held-out-adopt", flags.held_out_adopt,
+    auto* adopt = app.add_option("--held-out-adopt", flags.held_out_adopt,
                    "best: after a candidate fails the check, K of the held-out grasps it failed (the nearest the "
                    "nominal grasp) replace the K planning grasps nearest it, and the tree restarts from that belief; "
                    "each candidate is then checked on held-out grasps of its own (0 = off)")
         ->type_name("K")
         ->check(whole_number())
         ->capture_default_str()
+        ->needs(held_out)
+        ->group(group);
+    app.add_flag("--held-out-replay", flags.held_out_replay,
+                 "with --held-out-adopt: the next tree starts from the rejected plan replayed for its new "
+                 "particles, as far as it still holds, instead of from the root alone")
+        ->needs(adopt)
+        ->group(group);
+    add_choice(app, "--held-out-reading", flags.held_out_reading,
+               {{"strict", EvaluationSemantics::strict}, {"as-executed", EvaluationSemantics::as_executed}},
+               "the reading of a held-out grasp's success the check passes and ranks candidates by: strict (it "
+               "fails the moment it passes the wrench limit, the paper's) or as-executed (it fails only when it "
+               "does not end assembled at rest)")
         ->needs(held_out)
         ->group(group);
     app.add_option("--shortcut", flags.shortcut_trials,

@@ -86,6 +86,14 @@ struct QueryOptions {
     /// (belief/adopt_grasps.hpp), and each candidate meets held-out grasps of
     /// its own; 0 = off (the same held-out grasps for all, the same belief)
     std::size_t held_out_adopt = 0;
+    /// with adoption: the next tree starts seeded with the rejected plan,
+    /// replayed for its new particles up to where it stops holding
+    /// (Best::restart(belief, path, stop)); false = from the root alone
+    bool held_out_replay = false;
+    /// the reading of success the check passes and ranks candidates by:
+    /// strict (a held-out grasp fails at the wrench limit) or as_executed
+    /// (fails only when it does not end assembled at rest)
+    EvaluationSemantics held_out_reading = EvaluationSemantics::strict;
     /// Evaluates the plans instead of the planning dynamics (cross-engine
     /// evaluation); empty = the planning dynamics.
     Evaluator evaluate_with;
@@ -158,23 +166,28 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
             std::uint64_t check_seed = Rng::derive_seed(seed, 0x4E1D);
             if (options.held_out_adopt > 0) check_seed = Rng::derive_seed(check_seed, checked);
             ++checked;
+            const EvaluationSemantics reading = options.held_out_reading;
             const EvaluationResult check =
-                options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed,
-                                                        EvaluationSemantics::strict)
+                options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed, reading)
                                    : evaluate_controls(dynamics, task, candidate.controls, options.held_out,
-                                                       check_seed, EvaluationSemantics::strict);
+                                                       check_seed, reading);
+            const bool executed = reading == EvaluationSemantics::as_executed;
             failed.clear();
             for (const RolloutRecord& r : check.records)
-                if (!(r.assembled && !r.over_limit_segment)) failed.push_back(r.grasp_error);
-            return check.success_rate();
+                if (!(r.assembled && (executed || !r.over_limit_segment))) failed.push_back(r.grasp_error);
+            return executed ? check.success_rate_as_executed() : check.success_rate();
         };
         auto restart_after = [&](const auto& rejected) {
             const ParticleBelief& root = rejected.beliefs.front();
             if (options.held_out_adopt == 0 || !root.traits) {
                 planner.restart();
             } else {
-                planner.restart(start_belief_from_traits(
-                    task.start, adopt_grasps(*root.traits, failed, task.noise, task.dof, options.held_out_adopt)));
+                ParticleBelief adopted = start_belief_from_traits(
+                    task.start, adopt_grasps(*root.traits, failed, task.noise, task.dof, options.held_out_adopt));
+                if (options.held_out_replay)
+                    planner.restart(std::move(adopted), rejected.controls, stop);
+                else
+                    planner.restart(std::move(adopted));
             }
         };
         auto result = plan_until_held_out_success(

@@ -1,9 +1,11 @@
-// The held-out adoption as a query runs it (examples/harness/query.hpp): the
-// grasps a rejected candidate failed are the ones the next tree plans with,
-// and each candidate is checked on held-out grasps of its own.
+// The held-out check as a query runs it (examples/harness/query.hpp): with
+// adoption, the grasps a rejected candidate failed are the ones the next tree
+// plans with, and each candidate is checked on held-out grasps of its own;
+// the reading of success the check passes candidates by.
 #include "query.hpp"
 
 #include "support/analytic_fixtures.hpp"
+#include "support/same_plan.hpp"
 
 #include <doctest/doctest.h>
 
@@ -68,5 +70,97 @@ TEST_CASE("a query with adoption plans its next tree with the grasps the last ca
         CHECK(seeds.size() == 1);
         const ParticleBelief drawn = fs.task.start_belief(4, 7);
         for (std::size_t i = 0; i < 4; ++i) CHECK(record.planning_grasps[i].position == drawn.grasp_error(i).position);
+    }
+}
+
+TEST_CASE("with the replay, a rejected plan that still holds for the adopted grasps is the next candidate") {
+    const test::FreeSpaceTask fs;
+    std::vector<std::vector<SetPointRamp>> checked;
+    QueryOptions options;
+    options.planner = PlannerKind::best;
+    options.particles = 4;
+    options.time_s = 600.0;
+    options.iterations = 40000;
+    options.held_out = 5;
+    options.held_out_min_success = 0.9;
+    options.held_out_adopt = 2;
+    // The first candidate fails two held-out grasps that are the nominal one, which its path brings in as well
+    // as the planning grasps around it; every later candidate passes.
+    options.check_with = [&](const std::vector<SetPointRamp>& controls, std::size_t rollouts, std::uint64_t,
+                             EvaluationSemantics semantics) {
+        const bool first = checked.empty();
+        checked.push_back(controls);
+        EvaluationResult r;
+        r.semantics = semantics;
+        r.rollouts = rollouts;
+        r.records.resize(rollouts);
+        for (std::size_t i = 0; i < rollouts; ++i) {
+            r.records[i].assembled = !(first && i < 2);
+            r.successes += r.records[i].assembled ? 1U : 0U;
+        }
+        return r;
+    };
+
+    SUBCASE("replayed: the next tree holds the old path, which reaches the goal at once") {
+        options.held_out_replay = true;
+        const QueryRecord record = run_query(fs.dynamics, fs.task, options, 7, {});
+        REQUIRE(record.solved);
+        CHECK(record.candidates == 2);
+        REQUIRE(checked.size() == 2);
+        CHECK(test::same_controls(checked[1], checked[0]));
+    }
+    SUBCASE("from the root alone: another plan") {
+        const QueryRecord record = run_query(fs.dynamics, fs.task, options, 7, {});
+        REQUIRE(record.solved);
+        REQUIRE(checked.size() == 2);
+        CHECK_FALSE(test::same_controls(checked[1], checked[0]));
+    }
+}
+
+TEST_CASE("the held-out check passes candidates by the reading it is given") {
+    const test::FreeSpaceTask fs;
+    std::vector<EvaluationSemantics> asked;
+    QueryOptions options;
+    options.planner = PlannerKind::best;
+    options.particles = 4;
+    options.time_s = 600.0;
+    options.iterations = 40000;
+    options.held_out = 5;
+    options.held_out_min_success = 0.9;
+    // The first candidate's first two grasps pass the wrench limit and still end assembled: they fail the strict
+    // reading and not the as-executed one. Every later candidate passes both.
+    options.check_with = [&](const std::vector<SetPointRamp>&, std::size_t rollouts, std::uint64_t,
+                             EvaluationSemantics semantics) {
+        const bool first = asked.empty();
+        asked.push_back(semantics);
+        EvaluationResult r;
+        r.semantics = semantics;
+        r.rollouts = rollouts;
+        r.records.resize(rollouts);
+        for (std::size_t i = 0; i < rollouts; ++i) {
+            RolloutRecord& record = r.records[i];
+            record.assembled = true;
+            if (first && i < 2) record.over_limit_segment = 0;
+            r.successes += record.over_limit_segment ? 0U : 1U;
+            r.successes_as_executed += 1U;
+        }
+        return r;
+    };
+
+    SUBCASE("strict (the default): the grasps removed at the limit fail the first candidate") {
+        const QueryRecord record = run_query(fs.dynamics, fs.task, options, 7, {});
+        REQUIRE(record.solved);
+        CHECK(record.candidates == 2);
+        CHECK(record.held_out_passed);
+        CHECK(asked == std::vector{EvaluationSemantics::strict, EvaluationSemantics::strict});
+    }
+    SUBCASE("as executed: the first candidate passes, on an as-executed run") {
+        options.held_out_reading = EvaluationSemantics::as_executed;
+        const QueryRecord record = run_query(fs.dynamics, fs.task, options, 7, {});
+        REQUIRE(record.solved);
+        CHECK(record.candidates == 1);
+        CHECK(record.held_out_passed);
+        CHECK(record.held_out_success == 1.0);
+        CHECK(asked == std::vector{EvaluationSemantics::as_executed});
     }
 }

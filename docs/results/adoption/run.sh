@@ -1,5 +1,7 @@
 #!/bin/bash
-# Held-out failures adopted into the planning belief (--held-out-adopt),
+# Variants of the held-out check: its failures adopted into the planning
+# belief (--held-out-adopt), the next tree seeded with the rejected plan
+# (--held-out-replay), the reading it passes plans by (--held-out-reading);
 # each row beside the row without it on the same seeds. Every run is on an
 # expansion budget (--time 900 is only a cap), so its trees and plans do not
 # depend on the machine's load; two runs share the machine, one thread each.
@@ -22,6 +24,10 @@ for row in "$@"; do
       run $row $peg3d --set planner.noise_scale=1.3 --held-out 50 --held-out-min 0.96 --held-out-confidence 0.95 --held-out-adopt 3 ;;
     peg-5d-heldout50-30k)           run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 ;;
     peg-5d-heldout50-adopt3-30k)    run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 ;;
+    peg-5d-heldout50-executed-30k)
+      run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
+    peg-5d-heldout50-adopt3-replay-30k)
+      run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 --held-out-replay ;;
     puzzle-5d-heldout50-30k)        run $row --scene puzzle-5d $fived --held-out 50 --held-out-min 0.96 ;;
     puzzle-5d-heldout50-adopt3-30k) run $row --scene puzzle-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 ;;
     *) echo "unknown row $row" >&2; exit 2 ;;

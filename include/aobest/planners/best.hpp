@@ -126,6 +126,8 @@ public:
         if (std::isnan(cost_bound)) detail::refuse("cost_bound", "nan", "must be a number");
         const std::size_t min_alive = min_alive_count();
         if (tree_.size() == 1 && cost_bound > 0.0 && goal_.contains(tree_[0].belief)) return extract(0, stop);
+        if (const auto seeded = std::exchange(seeded_goal_, std::nullopt); seeded && tree_[*seeded].cost < cost_bound)
+            return extract(*seeded, stop);
         while (!stop.reached(iterations_)) {
             stop.report(iterations_ + 1, tree_.size());
             propagate_batch(cost_bound, min_alive);
@@ -186,6 +188,7 @@ public:
     void prune_above(double bound) {
         require_positive("cost_bound", bound);
         solution_path_.clear();
+        seeded_goal_.reset();
         tree_.prune_above(bound);
         cells_.set_cost_cell_size(bound / params_.cost_cells);
         refile();
@@ -194,6 +197,7 @@ public:
     /// The restart variant: back to the root alone, without the cost axis.
     void restart() {
         solution_path_.clear();
+        seeded_goal_.reset();
         tree_.reset(start_);
         cells_.set_cost_cell_size(0.0);
         refile();
@@ -205,6 +209,19 @@ public:
         if (start.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
         start_ = std::move(start);
         restart();
+    }
+
+    /// As above, and the new tree seeded with `path` replayed from its root,
+    /// each control an expansion under isValid without a cost bound (counted
+    /// as an iteration), up to the first that isValid rejects, the goal or
+    /// `stop`. For a rejected solution replayed with the grasps it failed
+    /// adopted: the next tree starts from everything of the old path that
+    /// still holds for its particles, not from the root alone. When the
+    /// replay reaches the goal, the next `plan` returns that node (if its
+    /// cost is under the bound).
+    void restart(belief_type start, std::span<const control_type> path, const Termination& stop) {
+        restart(std::move(start));
+        seeded_goal_ = replay_from(0, path, std::numeric_limits<double>::infinity(), min_alive_count(), stop);
     }
 
     [[nodiscard]] std::size_t iterations() const noexcept { return iterations_; }
@@ -353,7 +370,7 @@ private:
 
     // `controls` in order from `node`, each expanded under isValid; the first
     // new node in the goal, or nothing when one is rejected or none arrives.
-    std::optional<std::size_t> replay_from(std::size_t node, const std::vector<control_type>& controls,
+    std::optional<std::size_t> replay_from(std::size_t node, std::span<const control_type> controls,
                                            double cost_bound, std::size_t min_alive, const Termination& stop) {
         for (const control_type& u : controls) {
             if (stop.reached(iterations_)) return std::nullopt;
@@ -428,6 +445,7 @@ private:
     std::size_t iterations_ = 0;
     ExpansionStats stats_;
     std::vector<std::size_t> solution_path_;  // root to leaf of the last solution, until a prune or restart
+    std::optional<std::size_t> seeded_goal_;  // a goal node the replay of a seeded restart reached
 };
 
 /// B-EST over any models of the concepts, from `start`, seeded with `seed`:

@@ -110,6 +110,62 @@ TEST_CASE("the cost bound makes isValid reject every expansion at or over it") {
     for (const auto& node : planner.tree().nodes()) CHECK(node.cost < bound);
 }
 
+TEST_CASE("a seeded restart replays a path into the new tree, as far as it holds") {
+    const FreeSpaceTask fs;
+    auto planner = fs.planner(4);
+    Termination stop = Termination::after_iterations(20000);
+    const auto plan = planner.plan(stop);
+    REQUIRE(plan.solved());
+    const std::size_t segments = plan.controls.size();
+    const std::size_t before = planner.iterations();
+
+    SUBCASE("for the same particles the replay reaches the goal, and the next plan is the old one") {
+        planner.restart(planner.start(), plan.controls, stop);
+        CHECK(planner.iterations() == before + segments);
+        CHECK(planner.node_count() == segments + 1);
+        const auto again = planner.plan(stop);
+        CHECK(planner.iterations() == before + segments);  // nothing expanded beyond the replay
+        CHECK(same_plan(again, plan));
+    }
+    SUBCASE("for particles it does not bring in, the whole path is kept and planning goes on from it") {
+        std::vector<ParticleTraits> traits = *planner.start().traits;
+        traits[0].grasp_error.position.x() += 0.008;  // that particle ends outside the 3 mm goal ball
+        const ParticleBelief off = start_belief_from_traits(fs.task.start, traits);
+        planner.restart(off, plan.controls, stop);
+        REQUIRE(planner.node_count() == segments + 1);
+        const auto& nodes = planner.tree().nodes();
+        for (std::size_t i = 1; i <= segments; ++i) {
+            CHECK(nodes[i].parent == i - 1);
+            CHECK(same_controls({nodes[i].control}, {plan.controls[i - 1]}));
+        }
+        CHECK(bitwise_equal(nodes[0].belief, off));
+        CHECK_FALSE(ParticleGoalBall(fs.task.goal).contains(nodes.back().belief));
+        Termination more = Termination::after_iterations(planner.iterations() + 200);
+        (void)planner.plan(more);
+        bool grown_from_the_path = false;
+        for (std::size_t i = segments + 1; i < planner.node_count(); ++i) {
+            const std::size_t parent = planner.tree()[i].parent;
+            grown_from_the_path = grown_from_the_path || (parent >= 1 && parent <= segments);
+        }
+        CHECK(grown_from_the_path);
+    }
+    SUBCASE("a control isValid rejects ends the replay; the nodes before it stay") {
+        SetPointRamp away;
+        away.end_twist << 1.0, 0.0, 1.0, 0.0, 0.0, 0.0;  // 0.15 m in 0.3 s: out of the bounds
+        away.duration_s = 0.3;
+        const std::vector<SetPointRamp> path{plan.controls[0], away, plan.controls[0]};
+        planner.restart(planner.start(), path, stop);
+        CHECK(planner.node_count() == 2);
+        CHECK(planner.iterations() == before + 2);
+        CHECK(planner.stats().out_of_bounds >= 1);
+    }
+    SUBCASE("the budget ends the replay") {
+        Termination spent = Termination::after_iterations(before + 1);
+        planner.restart(planner.start(), plan.controls, spent);
+        CHECK(planner.node_count() == 2);
+    }
+}
+
 TEST_CASE("pruning and restarting keep the root and the tree consistent") {
     const FreeSpaceTask fs;
     auto planner = fs.planner(4);
