@@ -10,9 +10,48 @@
 #include <doctest/doctest.h>
 
 #include <set>
+#include <utility>
+#include <vector>
 
 using namespace aobest;
 using namespace aobest::bench;
+
+namespace {
+
+// A B-EST query of the free-space task with four particles, whose solutions
+// are checked on five held-out grasps by `check`, passing at 0.9.
+QueryOptions checked_query(Evaluator check) {
+    QueryOptions options;
+    options.planner = PlannerKind::best;
+    options.particles = 4;
+    options.time_s = 600.0;
+    options.iterations = 40000;
+    options.held_out = 5;
+    options.held_out_min_success = 0.9;
+    options.check_with = std::move(check);
+    return options;
+}
+
+// A held-out evaluation of `rollouts` grasps, each at the nominal grasp and
+// assembled within the limit until `shape(i, record)` says otherwise; the
+// counts follow the records under both readings.
+template <class Shape>
+EvaluationResult held_out_result(std::size_t rollouts, EvaluationSemantics semantics, Shape shape) {
+    EvaluationResult r;
+    r.semantics = semantics;
+    r.rollouts = rollouts;
+    r.records.resize(rollouts);
+    for (std::size_t i = 0; i < rollouts; ++i) {
+        RolloutRecord& record = r.records[i];
+        record.assembled = true;
+        shape(i, record);
+        r.successes += record.assembled && !record.over_limit_segment ? 1U : 0U;
+        r.successes_as_executed += record.assembled ? 1U : 0U;
+    }
+    return r;
+}
+
+}  // namespace
 
 TEST_CASE("a query with adoption plans its next tree with the grasps the last candidate failed") {
     const test::FreeSpaceTask fs;
@@ -21,30 +60,17 @@ TEST_CASE("a query with adoption plans its next tree with the grasps the last ca
                                     {Vector3(-0.0015, 0.0, 0.0), rotation_exp(Vector3::Zero())}};
     std::set<std::uint64_t> seeds;
     std::size_t checks = 0;
-    QueryOptions options;
-    options.planner = PlannerKind::best;
-    options.particles = 4;
-    options.time_s = 600.0;
-    options.iterations = 40000;
-    options.held_out = 5;
-    options.held_out_min_success = 0.9;
     // The first candidate fails the two grasps above and passes the rest; the second passes all.
-    options.check_with = [&](const std::vector<SetPointRamp>&, std::size_t rollouts, std::uint64_t seed,
-                             EvaluationSemantics semantics) {
+    QueryOptions options = checked_query([&](const std::vector<SetPointRamp>&, std::size_t rollouts,
+                                             std::uint64_t seed, EvaluationSemantics semantics) {
         seeds.insert(seed);
-        EvaluationResult r;
-        r.semantics = semantics;
-        r.rollouts = rollouts;
-        r.records.resize(rollouts);
-        for (std::size_t i = 0; i < rollouts; ++i) {
-            const bool fails = checks == 0 && i < failing.size();
-            r.records[i].grasp_error = fails ? failing[i] : Pose{};
-            r.records[i].assembled = !fails;
-            r.successes += fails ? 0U : 1U;
-        }
-        ++checks;
-        return r;
-    };
+        const bool first = checks++ == 0;
+        return held_out_result(rollouts, semantics, [&](std::size_t i, RolloutRecord& record) {
+            if (!(first && i < failing.size())) return;
+            record.grasp_error = failing[i];
+            record.assembled = false;
+        });
+    });
 
     SUBCASE("adopting two: the second tree carries both failures, in place of its two grasps nearest the nominal") {
         options.held_out_adopt = 2;
@@ -76,30 +102,16 @@ TEST_CASE("a query with adoption plans its next tree with the grasps the last ca
 TEST_CASE("with the replay, a rejected plan that still holds for the adopted grasps is the next candidate") {
     const test::FreeSpaceTask fs;
     std::vector<std::vector<SetPointRamp>> checked;
-    QueryOptions options;
-    options.planner = PlannerKind::best;
-    options.particles = 4;
-    options.time_s = 600.0;
-    options.iterations = 40000;
-    options.held_out = 5;
-    options.held_out_min_success = 0.9;
-    options.held_out_adopt = 2;
     // The first candidate fails two held-out grasps that are the nominal one, which its path brings in as well
     // as the planning grasps around it; every later candidate passes.
-    options.check_with = [&](const std::vector<SetPointRamp>& controls, std::size_t rollouts, std::uint64_t,
-                             EvaluationSemantics semantics) {
+    QueryOptions options = checked_query([&](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
+                                             std::uint64_t, EvaluationSemantics semantics) {
         const bool first = checked.empty();
         checked.push_back(controls);
-        EvaluationResult r;
-        r.semantics = semantics;
-        r.rollouts = rollouts;
-        r.records.resize(rollouts);
-        for (std::size_t i = 0; i < rollouts; ++i) {
-            r.records[i].assembled = !(first && i < 2);
-            r.successes += r.records[i].assembled ? 1U : 0U;
-        }
-        return r;
-    };
+        return held_out_result(rollouts, semantics,
+                               [&](std::size_t i, RolloutRecord& record) { record.assembled = !(first && i < 2); });
+    });
+    options.held_out_adopt = 2;
 
     SUBCASE("replayed: the next tree holds the old path, which reaches the goal at once") {
         options.held_out_replay = true;
@@ -120,32 +132,16 @@ TEST_CASE("with the replay, a rejected plan that still holds for the adopted gra
 TEST_CASE("the held-out check passes candidates by the reading it is given") {
     const test::FreeSpaceTask fs;
     std::vector<EvaluationSemantics> asked;
-    QueryOptions options;
-    options.planner = PlannerKind::best;
-    options.particles = 4;
-    options.time_s = 600.0;
-    options.iterations = 40000;
-    options.held_out = 5;
-    options.held_out_min_success = 0.9;
     // The first candidate's first two grasps pass the wrench limit and still end assembled: they fail the strict
     // reading and not the as-executed one. Every later candidate passes both.
-    options.check_with = [&](const std::vector<SetPointRamp>&, std::size_t rollouts, std::uint64_t,
-                             EvaluationSemantics semantics) {
+    QueryOptions options = checked_query([&](const std::vector<SetPointRamp>&, std::size_t rollouts, std::uint64_t,
+                                             EvaluationSemantics semantics) {
         const bool first = asked.empty();
         asked.push_back(semantics);
-        EvaluationResult r;
-        r.semantics = semantics;
-        r.rollouts = rollouts;
-        r.records.resize(rollouts);
-        for (std::size_t i = 0; i < rollouts; ++i) {
-            RolloutRecord& record = r.records[i];
-            record.assembled = true;
+        return held_out_result(rollouts, semantics, [&](std::size_t i, RolloutRecord& record) {
             if (first && i < 2) record.over_limit_segment = 0;
-            r.successes += record.over_limit_segment ? 0U : 1U;
-            r.successes_as_executed += 1U;
-        }
-        return r;
-    };
+        });
+    });
 
     SUBCASE("strict (the default): the grasps removed at the limit fail the first candidate") {
         const QueryRecord record = run_query(fs.dynamics, fs.task, options, 7, {});
