@@ -171,11 +171,10 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
                 options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed, reading)
                                    : evaluate_controls(dynamics, task, candidate.controls, options.held_out,
                                                        check_seed, reading);
-            const bool executed = reading == EvaluationSemantics::as_executed;
             failed.clear();
             for (const RolloutRecord& r : check.records)
-                if (!(r.assembled && (executed || !r.over_limit_segment))) failed.push_back(r.grasp_error);
-            return executed ? check.success_rate_as_executed() : check.success_rate();
+                if (!r.succeeded(reading)) failed.push_back(r.grasp_error);
+            return check.success_rate(reading);
         };
         auto restart_after = [&](const auto& rejected) {
             const ParticleBelief& root = rejected.beliefs.front();

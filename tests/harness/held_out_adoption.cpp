@@ -45,8 +45,8 @@ EvaluationResult held_out_result(std::size_t rollouts, EvaluationSemantics seman
         RolloutRecord& record = r.records[i];
         record.assembled = true;
         shape(i, record);
-        r.successes += record.assembled && !record.over_limit_segment ? 1U : 0U;
-        r.successes_as_executed += record.assembled ? 1U : 0U;
+        r.successes += record.succeeded(EvaluationSemantics::strict) ? 1U : 0U;
+        r.successes_as_executed += record.succeeded(EvaluationSemantics::as_executed) ? 1U : 0U;
     }
     return r;
 }

@@ -34,10 +34,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <optional>
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>

@@ -57,6 +57,12 @@ struct RolloutRecord {
     double goal_distance_m = 0.0;  ///< d(x_o, x_goal) at the end
     bool at_rest = false;          ///< within the goal's rest speeds at the end
     bool assembled = false;        ///< alive, at rest and in the goal ball at the end
+
+    /// Success under `reading`: assembled, and under the strict reading
+    /// never over the wrench limit (`both` reads strictly).
+    [[nodiscard]] bool succeeded(EvaluationSemantics reading) const noexcept {
+        return assembled && (reading == EvaluationSemantics::as_executed || !over_limit_segment);
+    }
 };
 
 struct EvaluationResult {
@@ -79,6 +85,10 @@ struct EvaluationResult {
     /// The as-executed success rate (NaN when not computed).
     [[nodiscard]] double success_rate_as_executed() const noexcept {
         return has_as_executed() ? rate(successes_as_executed) : nan();
+    }
+    /// The success rate under `reading` (`both` reads strictly).
+    [[nodiscard]] double success_rate(EvaluationSemantics reading) const noexcept {
+        return reading == EvaluationSemantics::as_executed ? success_rate_as_executed() : success_rate();
     }
 
 private:
@@ -139,10 +149,9 @@ EvaluationResult evaluate_plan(const AssemblyDynamics<Engine, Cost>& dynamics,
         r.goal_distance_m = goal.distance(p);
         r.at_rest = goal.at_rest(p.twist);
         r.assembled = goal.reached(p);
-        const bool within = !r.over_limit_segment;
-        result.over_limit += within ? 0U : 1U;
-        result.successes += r.assembled && within ? 1U : 0U;
-        result.successes_as_executed += executed && r.assembled ? 1U : 0U;
+        result.over_limit += r.over_limit_segment ? 1U : 0U;
+        result.successes += r.succeeded(EvaluationSemantics::strict) ? 1U : 0U;
+        result.successes_as_executed += executed && r.succeeded(EvaluationSemantics::as_executed) ? 1U : 0U;
     }
     result.records = std::move(records);
     return result;

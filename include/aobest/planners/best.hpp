@@ -117,7 +117,7 @@ public:
             else
                 workspaces_.push_back(dynamics_.make_workspace());
         }
-        if (start_.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
+        require_particles(start_);
         restart();
     }
 
@@ -206,7 +206,7 @@ public:
     /// A restart from another start belief (adopt_grasps.hpp: the held-out
     /// failures joining the planning grasps); the random stream carries on.
     void restart(belief_type start) {
-        if (start.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
+        require_particles(start);
         start_ = std::move(start);
         restart();
     }
@@ -240,6 +240,10 @@ public:
     [[nodiscard]] const belief_type& start() const noexcept { return start_; }
 
 private:
+    static void require_particles(const belief_type& start) {
+        if (start.particle_count() == 0) detail::refuse("start.particles", "0", "must hold at least one particle");
+    }
+
     // isValid's survivor rule as a count: ceil(fraction N).
     [[nodiscard]] std::size_t min_alive_count() const {
         const auto n = static_cast<double>(start_.particle_count());
