@@ -22,6 +22,7 @@ static_assert(FeasiblePlanner<AssemblyBest<AnalyticDynamics>>);
 static_assert(StoppingSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
 static_assert(ApproachableGoal<ParticleGoalBall, ParticleBelief>);
 static_assert(!StoppingSampler<at::Sampler, at::Belief, at::Control>);
+static_assert(!HoldingSampler<at::Sampler, at::Belief, at::Control>);
 static_assert(!ApproachableGoal<at::Goal, at::Belief>);
 // The refinements B-EST uses when they are there: the shipped types model
 // them, the minimal archetypes (plain Algorithm 1) do not.
@@ -29,6 +30,7 @@ static_assert(AbandoningDynamics<AnalyticDynamics>);
 static_assert(PoolDynamics<AnalyticDynamics>);
 static_assert(SteeringSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
 static_assert(ShortcutSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
+static_assert(HoldingSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
 static_assert(RefiningPlanner<AssemblyBest<AnalyticDynamics>>);
 static_assert(SpreadBelief<ParticleBelief>);
 static_assert(SpreadCellMap<GridCellMap6, ParticleBelief::projection_type>);

@@ -30,6 +30,14 @@ concept StoppingSampler = ControlSampler<S, B, U> && requires(const S& sampler, 
     { sampler.stop_controls(belief) } -> std::same_as<std::vector<U>>;
 };
 
+/// Refinement `HoldingSampler`: the sampler can also give the control that
+/// holds the set point still for about `seconds` (rounded as its controls
+/// are). B-EST holds each goal node so long when BestParams::goal_hold_s > 0.
+template <class S, class B, class U>
+concept HoldingSampler = ControlSampler<S, B, U> && requires(const S& sampler, double seconds) {
+    { sampler.hold(seconds) } -> std::same_as<U>;
+};
+
 /// Refinement `SteeringSampler`: the sampler can also draw a target point in
 /// the belief's projection space (`sample_target`), measure how far a
 /// projection is from it (`distance`, >= 0), and draw a control that moves a

@@ -390,6 +390,7 @@ inline void require_plausible(const SceneFile& scene) {
         {"cells.spread_m", task.planner.spread_cell, lim::max_length_m},
         {"planner.time_budget_s", scene.time_budget_s, lim::max_time_budget_s},
         {"planner.max_plan_duration_s", task.planner.max_plan_duration_s, lim::max_duration_s},
+        {"planner.goal_hold_s", task.planner.goal_hold_s, lim::max_duration_s},
         {"planner.cost_cells", task.planner.cost_cells, lim::max_cost_cells},
         {"planner.time_rate_W", task.time_rate_W, lim::max_time_rate_W},
     };
@@ -579,6 +580,7 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     planner.number("max_plan_duration_s", task.planner.max_plan_duration_s);
     planner.number("cost_cells", task.planner.cost_cells);
     planner.number("goal_bias", task.planner.goal_bias);
+    planner.number("goal_hold_s", task.planner.goal_hold_s);
     planner.count("guide_nodes", task.planner.guide_nodes, scene_limits::max_guide_nodes);
     planner.number("directed_share", task.planner.directed_share);
     planner.choice("belief_sampling", task.belief_sampling,

@@ -39,6 +39,11 @@
 // `ShortcutSampler` straightens runs of its segments; what follows is
 // replayed under isValid), so a round can end cheaper than it found.
 //
+// A sixth, off by default (`goal_hold_s`): with a `HoldingSampler`, a node
+// in the goal is expanded once more with the set point held still that
+// long, and the solution is the held node if it is in the goal too. The
+// plan's end then lets the grasps it did not plan for settle as well.
+//
 // `algorithm1(params)` switches them all off: the paper's Algorithm 1.
 //
 // Parallel expansions (`batch_size`, `threads`): the parents and controls of
@@ -117,6 +122,10 @@ public:
             else
                 workspaces_.push_back(dynamics_.make_workspace());
         }
+        if constexpr (!HoldingSampler<Sampler, belief_type, control_type>)
+            if (params.goal_hold_s > 0.0)
+                detail::refuse("planner.goal_hold_s", detail::describe(params.goal_hold_s),
+                               "needs a sampler that can hold the set point (HoldingSampler); use 0");
         require_particles(start_);
         restart();
     }
@@ -125,7 +134,8 @@ public:
     plan_type plan(Termination& stop, double cost_bound = std::numeric_limits<double>::infinity()) {
         if (std::isnan(cost_bound)) detail::refuse("cost_bound", "nan", "must be a number");
         const std::size_t min_alive = min_alive_count();
-        if (tree_.size() == 1 && cost_bound > 0.0 && goal_.contains(tree_[0].belief)) return extract(0, stop);
+        if (tree_.size() == 1 && cost_bound > 0.0)
+            if (const auto solution = solution_at(0, cost_bound, min_alive, stop)) return extract(*solution, stop);
         if (const auto seeded = std::exchange(seeded_goal_, std::nullopt); seeded && tree_[*seeded].cost < cost_bound)
             return extract(*seeded, stop);
         while (!stop.reached(iterations_)) {
@@ -136,7 +146,7 @@ public:
                 Expansion& e = batch_[k];
                 const auto node = accept(e.parent, e.control, e.too_long, e.outcome, e.child, cost_bound, min_alive);
                 if (!node) continue;
-                if (goal_.contains(tree_[*node].belief)) return extract(*node, stop);
+                if (const auto solution = solution_at(*node, cost_bound, min_alive, stop)) return extract(*solution, stop);
                 if constexpr (ApproachableGoal<Goal, belief_type> &&
                               StoppingSampler<Sampler, belief_type, control_type>) {
                     if (!params_.stop_near_goal || !goal_.near(tree_[*node].belief)) continue;
@@ -145,7 +155,8 @@ public:
                         if (stop.reached(iterations_)) return failure(stop);
                         last = expand(*last, halt, cost_bound, min_alive);
                         if (!last) break;
-                        if (goal_.contains(tree_[*last].belief)) return extract(*last, stop);
+                        if (const auto solution = solution_at(*last, cost_bound, min_alive, stop))
+                            return extract(*solution, stop);
                     }
                 }
             }
@@ -372,8 +383,9 @@ private:
         return node;
     }
 
-    // `controls` in order from `node`, each expanded under isValid; the first
-    // new node in the goal, or nothing when one is rejected or none arrives.
+    // `controls` in order from `node`, each expanded under isValid; the
+    // solution the first new node in the goal gives (`solution_at`), or
+    // nothing when one is rejected or none arrives.
     std::optional<std::size_t> replay_from(std::size_t node, std::span<const control_type> controls,
                                            double cost_bound, std::size_t min_alive, const Termination& stop) {
         for (const control_type& u : controls) {
@@ -381,7 +393,22 @@ private:
             const auto next = expand(node, u, cost_bound, min_alive);
             if (!next) return std::nullopt;
             node = *next;
-            if (goal_.contains(tree_[node].belief)) return node;
+            if (const auto solution = solution_at(node, cost_bound, min_alive, stop)) return solution;
+        }
+        return std::nullopt;
+    }
+
+    // The solution `node` gives: itself when it is in the goal; with
+    // goal_hold_s, the node after holding the set point still that long (an
+    // expansion under isValid), when both are in the goal.
+    std::optional<std::size_t> solution_at(std::size_t node, double cost_bound, std::size_t min_alive,
+                                           const Termination& stop) {
+        if (!goal_.contains(tree_[node].belief)) return std::nullopt;
+        if (params_.goal_hold_s == 0.0) return node;
+        if constexpr (HoldingSampler<Sampler, belief_type, control_type>) {
+            if (stop.reached(iterations_)) return std::nullopt;
+            const auto held = expand(node, sampler_.hold(params_.goal_hold_s), cost_bound, min_alive);
+            if (held && goal_.contains(tree_[*held].belief)) return held;
         }
         return std::nullopt;
     }

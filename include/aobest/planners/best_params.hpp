@@ -24,6 +24,13 @@ struct BestParams {
     /// Expand each new node near the goal with the stop controls too (needs an
     /// `ApproachableGoal` and a `StoppingSampler`).
     bool stop_near_goal = true;
+    /// Hold the set point still this long at a node in the goal, >= 0 s (needs
+    /// a `HoldingSampler`): the solution is the node after the hold, if it is
+    /// in the goal too. 0 ends the plan where the goal is first met, as in the
+    /// paper. A departure for robustness: a grasp the planner did not sample
+    /// settles more slowly than the planned ones, and the robot holding its
+    /// last set point gives it that time.
+    double goal_hold_s = 0.0;
     /// How many of the closest nodes the goal bias draws from, >= 1.
     std::size_t guide_nodes = 8;
     /// Edge of the cells along the belief's spread (`SpreadBelief`,
@@ -65,17 +72,23 @@ struct BestParams {
         require_nonzero_count("planner.batch_size", batch_size);
         require_thread_count("planner.threads", threads);
         require_positive("planner.max_plan_duration_s", max_plan_duration_s);
+        require_non_negative("planner.goal_hold_s", goal_hold_s);
+        if (!(goal_hold_s < max_plan_duration_s))
+            detail::refuse("planner.goal_hold_s", detail::describe(goal_hold_s),
+                           "must be < planner.max_plan_duration_s = " + detail::describe(max_plan_duration_s));
         require_positive("planner.cost_cells", cost_cells);
     }
 };
 
 /// The paper's Algorithm 1 as written, from `params`: parents through the
-/// cells only, random controls only, one expansion at a time. The isValid
+/// cells only, random controls only, one expansion at a time, the plan ended
+/// where the goal is first met. The isValid
 /// limits (survivors, T_max, cost bound) are kept; threads and abandoning
 /// lost segments do not change the tree and are kept too.
 [[nodiscard]] inline BestParams algorithm1(BestParams params) {
     params.goal_bias = 0.0;
     params.stop_near_goal = false;
+    params.goal_hold_s = 0.0;
     params.spread_cell = 0.0;
     params.directed_share = 0.0;
     params.batch_size = 1;

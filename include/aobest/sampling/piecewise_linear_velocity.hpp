@@ -9,7 +9,8 @@
 // that the tree holds set points at rest, where a goal can be declared (see
 // ParticleGoalBall). Durations are uniform over the whole numbers of time
 // steps in [min_duration_s, max_duration_s]. `stop_controls` gives the
-// ramp to rest and the hold that B-EST tries near the goal.
+// ramp to rest and the hold that B-EST tries near the goal; `hold`, the hold
+// of a goal node (BestParams::goal_hold_s).
 //
 // Steering (models `SteeringSampler`, used by B-EST's directed expansions):
 // a target is a mean pose [position; rotation vector] drawn uniformly in the
@@ -107,10 +108,21 @@ public:
     /// Ramp the set point to rest over `stop_duration_s`, then hold it for
     /// `settle_duration_s` (both rounded to whole time steps).
     [[nodiscard]] std::vector<SetPointRamp> stop_controls(const ParticleBelief& /*belief*/) const {
-        auto quantised = [&](double s) { return std::max(1.0, std::round(s / time_step_s_)) * time_step_s_; };
         std::vector<SetPointRamp> out{{Twist::Zero(), quantised(params_.stop_duration_s)}};
         if (params_.settle_duration_s > 0.0) out.push_back({Twist::Zero(), quantised(params_.settle_duration_s)});
         return out;
+    }
+
+    /// Hold the set point still for `seconds`, rounded to whole time steps
+    /// (models `HoldingSampler`). From a set point at rest, as at a goal node,
+    /// it stays where it is.
+    [[nodiscard]] SetPointRamp hold(double seconds) const {
+        require_positive("hold.duration_s", seconds);
+        if (!(seconds / time_step_s_ <= PiecewiseLinearVelocityParams::max_steps_per_segment))
+            detail::refuse("hold.duration_s", detail::describe(seconds),
+                           "takes more than " + detail::describe(PiecewiseLinearVelocityParams::max_steps_per_segment) +
+                               " steps of " + detail::describe(time_step_s_) + " s");
+        return {Twist::Zero(), quantised(seconds)};
     }
 
     /// A mean pose drawn uniformly in the target bounds over the free axes
@@ -194,6 +206,9 @@ public:
     [[nodiscard]] const PiecewiseLinearVelocityParams& params() const noexcept { return params_; }
 
 private:
+    // `s` in whole time steps, at least one.
+    [[nodiscard]] double quantised(double s) const { return std::max(1.0, std::round(s / time_step_s_)) * time_step_s_; }
+
     [[nodiscard]] double sample_duration(Rng& rng) const {
         const auto span = static_cast<std::uint64_t>(max_steps_ - min_steps_ + 1);
         return static_cast<double>(min_steps_ + static_cast<std::int64_t>(rng.below(span))) * time_step_s_;

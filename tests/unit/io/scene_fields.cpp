@@ -148,6 +148,7 @@ const std::vector<FieldRow<Model>> rows{
     {"planner.max_plan_duration_s", "20", [](const Model& m) { return best(m).max_plan_duration_s; }, becomes(20.0)},
     {"planner.cost_cells", "4", [](const Model& m) { return best(m).cost_cells; }, becomes(4.0)},
     {"planner.goal_bias", "0.3", [](const Model& m) { return best(m).goal_bias; }, becomes(0.3)},
+    {"planner.goal_hold_s", "0.5", [](const Model& m) { return best(m).goal_hold_s; }, becomes(0.5)},
     {"planner.guide_nodes", "5", [](const Model& m) { return static_cast<double>(best(m).guide_nodes); },
      becomes(5.0)},
     {"planner.directed_share", "0.2", [](const Model& m) { return best(m).directed_share; }, becomes(0.2)},

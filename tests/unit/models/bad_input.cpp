@@ -58,6 +58,14 @@ TEST_CASE("goal bias of 1 or more, negative or NaN, and no guide nodes") {
     refused([&] { params.validate(); }, "planner.guide_nodes", "0");
 }
 
+TEST_CASE("a goal hold negative, NaN, or as long as T_max") {
+    for (const double hold : {-0.1, not_a_number, 30.0, 45.0}) {
+        BestParams params;
+        params.goal_hold_s = hold;
+        refused([&] { params.validate(); }, "planner.goal_hold_s", detail::describe(hold).c_str());
+    }
+}
+
 TEST_CASE("NaN in a pose") {
     Pose start;
     start.position.z() = not_a_number;

@@ -169,12 +169,87 @@ TEST_CASE("Algorithm 1 as written tries no stop controls and still reaches the g
     fs.task.planner = algorithm1(fs.task.planner);
     CHECK(fs.task.planner.goal_bias == 0.0);
     CHECK(fs.task.planner.batch_size == 1);
+    CHECK(fs.task.planner.goal_hold_s == 0.0);
     auto planner = fs.planner(1);
     Termination stop = Termination::after_iterations(40000);
     const auto plan = planner.plan(stop);
     REQUIRE(plan.solved());
     CHECK(ParticleGoalBall(fs.task.goal).contains(plan.beliefs.back()));
     for (const auto& node : planner.tree().nodes()) CHECK_FALSE(same_bits(node.control.duration_s, 0.37));
+}
+
+TEST_CASE("with a goal hold the plan ends holding its set point still, in the goal before and after") {
+    FreeSpaceTask fs;
+    fs.task.planner.goal_hold_s = 0.45;  // longer than any sampled or stop control (<= 0.3 s)
+    auto planner = fs.planner(1);
+    Termination stop = Termination::after_iterations(20000);
+    const auto plan = planner.plan(stop);
+    REQUIRE(plan.solved());
+    REQUIRE(plan.controls.size() >= 2);
+    const ParticleGoalBall goal(fs.task.goal);
+    const PiecewiseLinearVelocity sampler(fs.task.sampler, fs.dynamics.time_step());
+    CHECK(same_controls({plan.controls.back()}, {sampler.hold(0.45)}));
+    CHECK(plan.controls.back().end_twist.isZero());
+    CHECK(goal.contains(plan.beliefs.back()));
+    CHECK(goal.contains(plan.beliefs[plan.beliefs.size() - 2]));
+    // The hold is the plan's only such control, and the rest of the plan is
+    // a solution of the planner without it (the goal first met there).
+    for (std::size_t i = 0; i + 1 < plan.controls.size(); ++i)
+        CHECK_FALSE(same_bits(plan.controls[i].duration_s, 0.45));
+    auto without = fs;
+    without.task.planner.goal_hold_s = 0.0;
+    auto paper = without.planner(1);
+    Termination stop_paper = Termination::after_iterations(20000);
+    const auto plain = paper.plan(stop_paper);
+    REQUIRE(plain.solved());
+    CHECK(plain.iterations < plan.iterations);
+    CHECK(plan.duration_s() > 0.45);
+}
+
+TEST_CASE("a goal node is a solution only with its hold, which isValid checks like any expansion") {
+    FreeSpaceTask fs;
+    fs.task.goal.goal = fs.task.start;  // the root is in the goal, at rest
+    fs.task.planner.goal_hold_s = 0.3;
+    auto held = fs.planner(2);
+    Termination stop = Termination::after_iterations(300);
+    const auto plan = held.plan(stop);
+    REQUIRE(plan.solved());
+    REQUIRE(plan.controls.size() == 1);
+    CHECK(same_bits(plan.durations_s.front(), 0.3));
+    // Under a cost bound below the hold's own cost (its time floor), isValid
+    // rejects the hold, so the root is no solution, nor is anything cheaper.
+    const double bound = 0.5 * plan.cost;
+    auto bounded = fs.planner(2);
+    Termination stop_bounded = Termination::after_iterations(300);
+    CHECK_FALSE(bounded.plan(stop_bounded, bound).solved());
+    CHECK(bounded.stats().over_cost > 0);
+    // Without the hold the root itself is the solution.
+    fs.task.planner.goal_hold_s = 0.0;
+    auto paper = fs.planner(2);
+    Termination stop_paper = Termination::after_iterations(300);
+    const auto at_root = paper.plan(stop_paper, bound);
+    REQUIRE(at_root.solved());
+    CHECK(at_root.controls.empty());
+}
+
+namespace {
+// PiecewiseLinearVelocity without its refinements: a sampler that cannot hold.
+struct SampleOnly {
+    PiecewiseLinearVelocity inner;
+    [[nodiscard]] SetPointRamp sample(const ParticleBelief& belief, Rng& rng) const { return inner.sample(belief, rng); }
+};
+}  // namespace
+
+TEST_CASE("a goal hold is refused by name when the sampler cannot hold") {
+    FreeSpaceTask fs;
+    fs.task.planner.goal_hold_s = 0.3;
+    const SampleOnly sampler{PiecewiseLinearVelocity(fs.task.sampler, fs.dynamics.time_step())};
+    CHECK_THROWS_WITH_AS((void)make_best(fs.dynamics, ParticleGoalBall(fs.task.goal), sampler,
+                                         GridCellMap6(fs.task.cell_size), fs.task.start_belief(2, 1), fs.task.planner, 1),
+                         doctest::Contains("planner.goal_hold_s"), InvalidInput);
+    fs.task.planner.goal_hold_s = 0.0;
+    CHECK_NOTHROW((void)make_best(fs.dynamics, ParticleGoalBall(fs.task.goal), sampler, GridCellMap6(fs.task.cell_size),
+                                  fs.task.start_belief(2, 1), fs.task.planner, 1));
 }
 
 TEST_CASE("directed expansions: one seed one tree, another tree than EST's, and refused without bounds") {

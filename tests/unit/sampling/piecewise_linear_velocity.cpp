@@ -51,6 +51,17 @@ TEST_CASE("the sampler refuses bounds it cannot honour") {
     CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, 0.001), doctest::Contains("-1"), InvalidInput);
 }
 
+TEST_CASE("a hold keeps the set point still for whole time steps, and refuses a duration it cannot take") {
+    const PiecewiseLinearVelocity sampler({}, 0.002);
+    const SetPointRamp hold = sampler.hold(0.8013);
+    CHECK(hold.end_twist.isZero(0.0));
+    CHECK(hold.duration_s == doctest::Approx(0.802));
+    CHECK(sampler.hold(0.0001).duration_s == doctest::Approx(0.002));  // at least one step
+    for (const double bad : {0.0, -1.0, std::nan("")})
+        CHECK_THROWS_WITH_AS((void)sampler.hold(bad), doctest::Contains("hold.duration_s"), InvalidInput);
+    CHECK_THROWS_WITH_AS((void)sampler.hold(1e5), doctest::Contains("steps"), InvalidInput);
+}
+
 TEST_CASE("steering draws targets inside the bounds and ramps the set point toward them") {
     PiecewiseLinearVelocityParams params;
     params.dof = DofProjection::planar3;
