@@ -13,6 +13,11 @@ queries,
     the range the planner's N grasps spanned on that axis, for failures and
     for successes.
 
+  - with --noise, the as-executed failure rate by how far the grasp is off:
+    its lateral offset (x, y) and its tilt (rotation about x and y), in units
+    of the noise's sigmas (z is the insertion axis of the shipped scenes),
+    with the failures' median final distance from the goal.
+
     examples/plots/rollout_failures.py peg-3d.json [more.json ...]
     examples/plots/rollout_failures.py --line peg-5d/ao-best --evaluation simbody-100 table1.json.gz
 """
@@ -60,6 +65,7 @@ def analyse(paths, radius, line=None, evaluation=None):
     outside_distance = []  # final distance from the goal, per rollout not assembled
     beyond_counts = {"failed": [0, 0], "succeeded": [0, 0]}  # [beyond on some axis, all]
     per_axis = {}
+    records = []  # (grasp vector, assembled as executed, final distance from the goal), per rollout
     for path in paths:
         with open_results(path) as f:
             data = json.load(f)
@@ -91,13 +97,32 @@ def analyse(paths, radius, line=None, evaluation=None):
                         totals["outside"] += 1
                     else:
                         totals["moving"] += 1
+                records.append((vector, assembled, rolled["goal_distance_m"][i]))
                 outside = beyond(vector, low, high, axes)
                 key = "succeeded" if strict_ok else "failed"
                 beyond_counts[key][0] += 1 if outside else 0
                 beyond_counts[key][1] += 1
                 for a in outside:
                     per_axis.setdefault(AXES[a], [0, 0])[0 if key == "failed" else 1] += 1
-    return totals, removal_position, outside_distance, beyond_counts, per_axis
+    return totals, removal_position, outside_distance, beyond_counts, per_axis, records
+
+
+BANDS = [(0.0, 0.5), (0.5, 1.0), (1.0, 1.5), (1.5, 2.0), (2.0, 2.5), (2.5, float("inf"))]
+
+
+def print_offset_bands(records, translation_sigma, rotation_sigma):
+    measures = [("lateral offset |(x, y)|", lambda v: (v[0] ** 2 + v[1] ** 2) ** 0.5 / translation_sigma),
+                ("tilt |(rx, ry)|", lambda v: (v[3] ** 2 + v[4] ** 2) ** 0.5 / rotation_sigma)]
+    print("failure as executed by the grasp's offset, in sigmas (failures' median final distance from the goal):")
+    for name, measure in measures:
+        print("  %s:" % name)
+        for low, high in BANDS:
+            band = [(ok, d) for v, ok, d in records if low <= measure(v) < high]
+            failed = sorted(d for ok, d in band if not ok)
+            if band:
+                median = "%.1f mm" % (1e3 * failed[len(failed) // 2]) if failed else "-"
+                print("    [%.1f, %s): %6s of %4d  (%s)" % (low, "%.1f" % high if high < float("inf") else "inf",
+                                                         share(len(failed), len(band)), len(band), median))
 
 
 def quartiles(values):
@@ -117,9 +142,11 @@ def main():
     parser.add_argument("--evaluation", help="campaign files: the rollouts, e.g. simbody-100")
     parser.add_argument("--radius", type=float, default=0.001,
                         help="the goal ball's radius in m, to tell 'outside' from 'not at rest' (default 0.001)")
+    parser.add_argument("--noise", type=float, nargs=2, metavar=("TRANSLATION_SIGMA_M", "ROTATION_SIGMA_RAD"),
+                        help="the scene's grasp noise: also print the failure by offset and tilt in its units")
     args = parser.parse_args()
-    totals, removal_position, outside_distance, beyond_counts, per_axis = analyse(args.json, args.radius, args.line,
-                                                                                args.evaluation)
+    totals, removal_position, outside_distance, beyond_counts, per_axis, records = analyse(
+        args.json, args.radius, args.line, args.evaluation)
     n = totals["rollouts"]
     if n == 0:
         print("no evaluated rollouts in these files (run aobest-bench with --rollouts and --json)")
@@ -146,6 +173,8 @@ def main():
     if failed[1] and succeeded[1] and failed[0] and succeeded[0]:
         ratio = (failed[0] / failed[1]) / (succeeded[0] / succeeded[1])
         print("  a grasp beyond the cloud is %.1f times as common among failures" % ratio)
+    if args.noise:
+        print_offset_bands(records, *args.noise)
 
 
 if __name__ == "__main__":

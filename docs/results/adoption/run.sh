@@ -4,17 +4,19 @@
 # (--held-out-replay), the reading it passes plans by (--held-out-reading);
 # each row beside the row without it on the same seeds. Every run is on an
 # expansion budget (--time 900 is only a cap), so its trees and plans do not
-# depend on the machine's load; two runs share the machine, one thread each.
+# depend on the machine's load; two runs share the machine, one thread each
+# (T=2 for two threads: the plans do not depend on it).
 # Each output file here is headed by its command.
 #   docs/results/adoption/run.sh ROW...    (rows: the names below)
 cd "$(dirname "$0")/../../.."
-B=build/examples/aobest-bench
+B=${B:-build/examples/aobest-bench}  # another build's with B=...
 O=docs/results/adoption
 peg3d="--scene peg-3d --backend bullet --planner best --particles 12 --queries 20 --rollouts 200 --time 900 --max-expansions 18000"
+fived60k="--backend bullet --planner best --particles 10 --queries 10 --rollouts 200 --time 1800 --max-expansions 60000"
 fived="--backend bullet --planner best --particles 10 --queries 10 --rollouts 200 --time 900 --max-expansions 30000"
 run() {
   local name=$1; shift
-  { echo "\$ aobest-bench $* --threads 1 --json $O/$name.json"; $B "$@" --threads 1 --json $O/$name.json; } > $O/$name.txt 2>&1
+  { echo "\$ aobest-bench $* --threads ${T:-1} --json $O/$name.json"; $B "$@" --threads ${T:-1} --json $O/$name.json; } > $O/$name.txt 2>&1
 }
 for row in "$@"; do
   case $row in
@@ -26,6 +28,14 @@ for row in "$@"; do
     peg-5d-heldout50-adopt3-30k)    run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 ;;
     peg-5d-heldout50-executed-30k)
       run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
+    peg-5d-noise1.15-heldout50-30k)
+      run $row --scene peg-5d $fived --set planner.noise_scale=1.15 --held-out 50 --held-out-min 0.96 ;;
+    peg-5d-heldout50-hold0.8-30k)
+      run $row --scene peg-5d $fived --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 ;;
+    peg-5d-30k)                     run $row --scene peg-5d $fived ;;
+    peg-5d-hold0.8-30k)             run $row --scene peg-5d $fived --set planner.goal_hold_s=0.8 ;;
+    peg-5d-heldout50-executed-hold0.8-60k)
+      run $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
     peg-5d-heldout50-adopt3-replay-30k)
       run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 --held-out-replay ;;
     puzzle-5d-heldout50-30k)        run $row --scene puzzle-5d $fived --held-out 50 --held-out-min 0.96 ;;
