@@ -192,18 +192,17 @@ TEST_CASE("with a goal hold the plan ends holding its set point still, in the go
     CHECK(plan.controls.back().end_twist.isZero());
     CHECK(goal.contains(plan.beliefs.back()));
     CHECK(goal.contains(plan.beliefs[plan.beliefs.size() - 2]));
-    // The hold is the plan's only such control, and the rest of the plan is
-    // a solution of the planner without it (the goal first met there).
-    for (std::size_t i = 0; i + 1 < plan.controls.size(); ++i)
-        CHECK_FALSE(same_bits(plan.controls[i].duration_s, 0.45));
+    // In free space the parts at rest stay at rest: the first goal node keeps
+    // them through its hold, so the plan is the paper's plus the hold.
     auto without = fs;
     without.task.planner.goal_hold_s = 0.0;
     auto paper = without.planner(1);
     Termination stop_paper = Termination::after_iterations(20000);
     const auto plain = paper.plan(stop_paper);
     REQUIRE(plain.solved());
-    CHECK(plain.iterations < plan.iterations);
-    CHECK(plan.duration_s() > 0.45);
+    CHECK(same_controls(plain.controls, {plan.controls.begin(), plan.controls.end() - 1}));
+    CHECK(plan.iterations == plain.iterations + 1);
+    CHECK(plan.duration_s() == doctest::Approx(plain.duration_s() + 0.45));
 }
 
 TEST_CASE("a goal node is a solution only with its hold, which isValid checks like any expansion") {
