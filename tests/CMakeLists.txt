@@ -179,6 +179,7 @@ if(TARGET aobest-bench)
         add_test(NAME harness.eval_json_both_readings
             COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:aobest-bench> -DPYTHON=${Python3_EXECUTABLE}
                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/harness/eval_json_consistent.py
+                -DFAILURES=${CMAKE_CURRENT_SOURCE_DIR}/harness/rollout_failures_counts.py
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/harness/eval_json.cmake)
     endif()
     if(TARGET aobest::bullet AND TARGET aobest::simbody)

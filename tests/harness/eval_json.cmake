@@ -15,3 +15,8 @@ execute_process(COMMAND "${PYTHON}" "${CHECK}" "${WORK_DIR}/eval.json" 30 RESULT
 if(NOT checked EQUAL 0)
     message(FATAL_ERROR "the JSON's readings disagree")
 endif()
+# examples/plots/rollout_failures.py reads the same file and counts each rollout once.
+execute_process(COMMAND "${PYTHON}" "${FAILURES}" "${WORK_DIR}/eval.json" RESULT_VARIABLE counted)
+if(NOT counted EQUAL 0)
+    message(FATAL_ERROR "rollout_failures.py miscounts the file's rollouts")
+endif()
