@@ -38,6 +38,8 @@ for row in "$@"; do
       run $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
     peg-5d-heldout50-adopt3-replay-30k)
       run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 --held-out-replay ;;
+    puzzle-5d-heldout50-executed-hold0.8-60k)
+      run $row --scene puzzle-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
     puzzle-5d-heldout50-30k)        run $row --scene puzzle-5d $fived --held-out 50 --held-out-min 0.96 ;;
     puzzle-5d-heldout50-adopt3-30k) run $row --scene puzzle-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 ;;
     *) echo "unknown row $row" >&2; exit 2 ;;
