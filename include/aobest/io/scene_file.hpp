@@ -390,7 +390,6 @@ inline void require_plausible(const SceneFile& scene) {
         {"cells.spread_m", task.planner.spread_cell, lim::max_length_m},
         {"planner.time_budget_s", scene.time_budget_s, lim::max_time_budget_s},
         {"planner.max_plan_duration_s", task.planner.max_plan_duration_s, lim::max_duration_s},
-        {"planner.goal_hold_s", task.planner.goal_hold_s, lim::max_duration_s},
         {"planner.cost_cells", task.planner.cost_cells, lim::max_cost_cells},
         {"planner.time_rate_W", task.time_rate_W, lim::max_time_rate_W},
     };

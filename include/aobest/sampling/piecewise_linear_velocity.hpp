@@ -109,7 +109,7 @@ public:
     /// `settle_duration_s` (both rounded to whole time steps).
     [[nodiscard]] std::vector<SetPointRamp> stop_controls(const ParticleBelief& /*belief*/) const {
         std::vector<SetPointRamp> out{{Twist::Zero(), quantised(params_.stop_duration_s)}};
-        if (params_.settle_duration_s > 0.0) out.push_back({Twist::Zero(), quantised(params_.settle_duration_s)});
+        if (params_.settle_duration_s > 0.0) out.push_back(hold(params_.settle_duration_s));
         return out;
     }
 
