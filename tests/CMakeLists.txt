@@ -51,6 +51,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/planners/best.cpp
     unit/planners/best_rules.cpp
     unit/planners/ao_x.cpp
+    unit/planners/held_out_ao_x.cpp
     unit/planners/held_out_check.cpp
     unit/planners/budget.cpp
     unit/io/json.cpp
@@ -147,9 +148,9 @@ endif()
 # The harness, end to end: a plan made in one engine is rolled out in the
 # other, and options that cannot go together are refused by name.
 if(TARGET aobest-bench)
-    aobest_add_expect_test(harness.refuses_held_out_with_ao_best EXIT nonzero MATCH "--held-out: checks est and best plans"
-        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner ao-best --held-out 10 --queries 1 --time 1)
-    aobest_add_expect_test(harness.refuses_adoption_without_best EXIT nonzero MATCH "--held-out-adopt: adopts failed grasps into B-EST's particles; needs --planner best"
+    aobest_add_expect_test(harness.refuses_shortcut_with_held_out EXIT nonzero MATCH "--shortcut: a shortcut solution would not be checked on held-out grasps"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner ao-best --held-out 10 --shortcut 5 --queries 1 --time 1)
+    aobest_add_expect_test(harness.refuses_adoption_with_est EXIT nonzero MATCH "--held-out-adopt: adopts failed grasps into the planning particles; needs --planner best or ao-best"
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner est --held-out 10 --held-out-adopt 2 --queries 1 --time 1)
     aobest_add_expect_test(harness.refuses_adopting_more_than_the_particles EXIT nonzero MATCH "--held-out-adopt: 11 grasps cannot replace more than the 10 of --particles"
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner best --particles 10 --held-out 10 --held-out-adopt 11 --queries 1 --time 1)
@@ -166,6 +167,11 @@ if(TARGET aobest-bench)
     aobest_add_expect_test(harness.held_out_check EXIT 0 MATCH "held-out check passed +2 of 2 queries"
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner best --held-out 20 --held-out-min 0.5
             --queries 2 --time 30 --rollouts 20)
+    # AO-B-EST with the check: the first plan that passes, then cheaper ones
+    # that pass too, for the whole budget.
+    aobest_add_expect_test(harness.held_out_ao_best EXIT 0 MATCH "held-out check passed +2 of 2 queries"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner ao-best --held-out 20 --held-out-min 0.5
+            --queries 2 --time 60 --max-expansions 6000 --rollouts 20)
     # --set replaces scene-file members before the file is read: what it sets
     # is checked like the file, and errors point at the object in the file.
     aobest_add_expect_test(harness.set_is_checked_as_the_file EXIT nonzero MATCH "sampler.max_duration_s: value 0.01 must be >= sampler.min_duration_s = 0.05 \\(.*toy-peg.json:[0-9]+\\)"

@@ -174,10 +174,9 @@ int run(int argc, char** argv) {
     if (!json_path.empty()) require_writable(json_path, "--json");
     levers.check();
     levers.apply_to(options);
-    if (options.held_out > 0 && options.planner == PlannerKind::ao_best)
-        throw UsageError("--held-out: checks est and best plans; ao-best keeps improving its plan instead");
-    if (options.held_out_adopt > 0 && options.planner != PlannerKind::best)
-        throw UsageError("--held-out-adopt: adopts failed grasps into B-EST's particles; needs --planner best");
+    if (options.held_out_adopt > 0 && options.planner == PlannerKind::est)
+        throw UsageError("--held-out-adopt: adopts failed grasps into the planning particles; needs --planner best "
+                         "or ao-best");
     if (options.held_out_adopt > options.particles)
         throw UsageError("--held-out-adopt: " + std::to_string(options.held_out_adopt) +
                          " grasps cannot replace more than the " + std::to_string(options.particles) +

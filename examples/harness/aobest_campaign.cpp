@@ -418,8 +418,6 @@ int run(int argc, char** argv, const Cluster& cluster) {
         return std::any_of(campaign.groups.begin(), campaign.groups.end(),
                            [&](const GroupSpec& g) { return g.planner == kind; });
     };
-    if (campaign.levers.held_out > 0 && !has_lines_of(PlannerKind::best))
-        throw UsageError("--held-out: checks B-EST lines, and campaign " + which + " has none");
     if (campaign.levers.shortcut_trials > 0 && !has_lines_of(PlannerKind::ao_best))
         throw UsageError("--shortcut: shortcuts AO-B-EST lines, and campaign " + which + " has none");
     // Checked in the registry: no engine is built before the workers build theirs.

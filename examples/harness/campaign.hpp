@@ -13,8 +13,9 @@
 // task goes to the journal at once (journal.hpp), and --resume reuses it.
 //
 // A campaign may plan with departures from the paper (`CampaignSpec::levers`:
-// scene-file members replaced, the held-out check on B-EST lines, shortcuts
-// on AO-B-EST lines). EST lines, the baseline, plan without any of them.
+// scene-file members replaced, the held-out check on B-EST and AO-B-EST
+// lines, shortcuts on AO-B-EST lines). EST lines, the baseline, plan without
+// any of them.
 
 #include "cli.hpp"
 #include "cluster.hpp"
@@ -284,7 +285,7 @@ private:
         options.time_s = c.time_s;
         options.iterations = c.iterations;
         // Each line takes the departures that apply to its planner; EST none.
-        if (group.planner == PlannerKind::best) c.levers.apply_held_out_to(options);
+        if (group.planner != PlannerKind::est) c.levers.apply_held_out_to(options);
         if (group.planner == PlannerKind::ao_best) options.shortcut_trials = c.levers.shortcut_trials;
         return pack(runners(group.scene, c.backend, with_levers(group)).run(options, seed, {}));
     }

@@ -30,6 +30,9 @@ struct LeverFlags {
 
     /// Refuses what the flags cannot mean together, in both programs' words.
     void check() const {
+        if (held_out > 0 && shortcut_trials > 0)
+            throw UsageError("--shortcut: a shortcut solution would not be checked on held-out grasps; use "
+                             "--shortcut or --held-out, not both");
         if (held_out_replay && held_out_adopt == 0)
             throw UsageError("--held-out-replay: replays a rejected plan for the grasps adopted into the next tree; "
                              "needs --held-out-adopt K > 0");
@@ -84,9 +87,11 @@ inline void add_lever_flags(CLI::App& app, LeverFlags& flags) {
                  "--set cells.spread_m=0.001 (repeatable)")
         ->group(group);
     auto* held_out = app.add_option("--held-out", flags.held_out,
-                                    "est and best (a campaign: its B-EST lines): check each solution on M held-out "
-                                    "grasps and restart the tree until one reaches --held-out-min; when time runs "
-                                    "out, return the best checked (0 = off)")
+                                    "check each solution on M held-out grasps and restart the tree after one below "
+                                    "--held-out-min; est and best (a campaign: its B-EST lines) return the first "
+                                    "that passes, or when time runs out the best checked; ao-best (a campaign: its "
+                                    "AO-B-EST lines) starts from that one and keeps only cheaper solutions that "
+                                    "pass too (0 = off)")
                          ->type_name("M")
                          ->check(whole_number())
                          ->capture_default_str()
@@ -105,7 +110,7 @@ inline void add_lever_flags(CLI::App& app, LeverFlags& flags) {
         ->needs(held_out)
         ->group(group);
     auto* adopt = app.add_option("--held-out-adopt", flags.held_out_adopt,
-                   "best: after a candidate fails the check, K of the held-out grasps it failed (the nearest the "
+                   "best and ao-best: after a candidate fails the check, K of the held-out grasps it failed (the nearest the "
                    "nominal grasp) replace the K planning grasps nearest it, and the tree restarts from that belief; "
                    "each candidate is then checked on held-out grasps of its own (0 = off)")
         ->type_name("K")

@@ -74,8 +74,9 @@ struct QueryOptions {
     /// BestParams::threads; 0 = the scene's AssemblyParams::threads (which
     /// the rollouts use)
     std::size_t threads = 0;
-    /// est and best: check each solution on this many held-out grasps and
-    /// restart below `held_out_min_success` (planners/held_out_check.hpp); 0 = off
+    /// check each solution on this many held-out grasps and restart below
+    /// `held_out_min_success` (est, best: planners/held_out_check.hpp;
+    /// ao-best: each improvement must pass, planners/held_out_ao_x.hpp); 0 = off
     std::size_t held_out = 0;
     double held_out_min_success = 0.96;
     /// > 0: pass on the Wilson lower bound at this many standard normal
@@ -151,48 +152,55 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
 
     record.seed = seed;
     typename decltype(planner)::plan_type plan;
-    if (options.planner == PlannerKind::ao_best) {
-        const AoxParams params{.reuse_tree = options.reuse_tree, .shortcut_trials = options.shortcut_trials};
-        auto result = ao_x(planner, stop, params);
+    std::size_t checked = 0;
+    std::vector<Pose> failed;  // the held-out grasps the last candidate failed
+    auto success_of = [&](const auto& candidate) {
+        // With adoption the failures join the next belief, so they must not
+        // judge the plans made with it: each candidate gets grasps of its own.
+        std::uint64_t check_seed = Rng::derive_seed(seed, 0x4E1D);
+        if (options.held_out_adopt > 0) check_seed = Rng::derive_seed(check_seed, checked);
+        ++checked;
+        const EvaluationSemantics reading = options.held_out_reading;
+        const EvaluationResult check =
+            options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed, reading)
+                               : evaluate_controls(dynamics, task, candidate.controls, options.held_out, check_seed,
+                                                   reading);
+        failed.clear();
+        for (const RolloutRecord& r : check.records)
+            if (!r.succeeded(reading)) failed.push_back(r.grasp_error);
+        return check.success_rate(reading);
+    };
+    auto restart_after = [&](const auto& rejected) {
+        const ParticleBelief& root = rejected.beliefs.front();
+        if (options.held_out_adopt == 0 || !root.traits) {
+            planner.restart();
+        } else {
+            ParticleBelief adopted = start_belief_from_traits(
+                task.start, adopt_grasps(*root.traits, failed, task.noise, task.dof, options.held_out_adopt));
+            if (options.held_out_replay)
+                planner.restart(std::move(adopted), rejected.controls, stop);
+            else
+                planner.restart(std::move(adopted));
+        }
+    };
+    const HeldOutRule rule{.min_success = options.held_out_min_success, .z = options.held_out_z,
+                           .trials = options.held_out};
+    const AoxParams aox{.reuse_tree = options.reuse_tree, .shortcut_trials = options.shortcut_trials};
+    auto keep_anytime = [&](auto&& result) {
         for (const auto& p : result.cost_history) record.cost_history.emplace_back(p.elapsed_s, p.best_cost);
         if (!result.cost_history.empty()) record.iterations_to_first = result.cost_history.front().iterations;
         plan = std::move(result.best);
+    };
+    if (options.planner == PlannerKind::ao_best && options.held_out > 0) {
+        auto result = ao_x_held_out(planner, stop, success_of, rule, restart_after, aox);
+        record.held_out_success = result.best_success;
+        record.held_out_passed = result.passed;
+        record.candidates = result.candidates;
+        keep_anytime(std::move(result));
+    } else if (options.planner == PlannerKind::ao_best) {
+        keep_anytime(ao_x(planner, stop, aox));
     } else if (options.held_out > 0) {
-        std::size_t checked = 0;
-        std::vector<Pose> failed;  // the held-out grasps the last candidate failed
-        auto success_of = [&](const auto& candidate) {
-            // With adoption the failures join the next belief, so they must not
-            // judge the plans made with it: each candidate gets grasps of its own.
-            std::uint64_t check_seed = Rng::derive_seed(seed, 0x4E1D);
-            if (options.held_out_adopt > 0) check_seed = Rng::derive_seed(check_seed, checked);
-            ++checked;
-            const EvaluationSemantics reading = options.held_out_reading;
-            const EvaluationResult check =
-                options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed, reading)
-                                   : evaluate_controls(dynamics, task, candidate.controls, options.held_out,
-                                                       check_seed, reading);
-            failed.clear();
-            for (const RolloutRecord& r : check.records)
-                if (!r.succeeded(reading)) failed.push_back(r.grasp_error);
-            return check.success_rate(reading);
-        };
-        auto restart_after = [&](const auto& rejected) {
-            const ParticleBelief& root = rejected.beliefs.front();
-            if (options.held_out_adopt == 0 || !root.traits) {
-                planner.restart();
-            } else {
-                ParticleBelief adopted = start_belief_from_traits(
-                    task.start, adopt_grasps(*root.traits, failed, task.noise, task.dof, options.held_out_adopt));
-                if (options.held_out_replay)
-                    planner.restart(std::move(adopted), rejected.controls, stop);
-                else
-                    planner.restart(std::move(adopted));
-            }
-        };
-        auto result = plan_until_held_out_success(
-            planner, stop, success_of,
-            HeldOutRule{.min_success = options.held_out_min_success, .z = options.held_out_z, .trials = options.held_out},
-            restart_after);
+        auto result = plan_until_held_out_success(planner, stop, success_of, rule, restart_after);
         record.held_out_success = result.best_success;
         record.held_out_passed = result.passed;
         record.candidates = result.candidates;

@@ -18,6 +18,7 @@
 #include "aobest/planners/ao_x.hpp"
 #include "aobest/planners/best.hpp"
 #include "aobest/planners/best_params.hpp"
+#include "aobest/planners/held_out_ao_x.hpp"
 #include "aobest/planners/held_out_check.hpp"
 #include "aobest/planners/replay.hpp"
 #include "aobest/sampling/grid_cell_map.hpp"

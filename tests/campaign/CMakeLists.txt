@@ -38,8 +38,8 @@ add_test(NAME campaign.levers_in_json
         "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/levers" -P "${CMAKE_CURRENT_SOURCE_DIR}/levers_in_json.cmake")
 
 aobest_add_expect_test(campaign.refuses_levers_without_their_lines EXIT nonzero
-    MATCH "--held-out: checks B-EST lines, and campaign fig4 has none"
-    COMMAND $<TARGET_FILE:aobest-campaign> fig4 --quick --held-out 10)
+    MATCH "--shortcut: shortcuts AO-B-EST lines, and campaign fig6 has none"
+    COMMAND $<TARGET_FILE:aobest-campaign> fig6 --quick --shortcut 10)
 
 aobest_add_expect_test(campaign.refuses_an_unwritable_out_before_planning EXIT nonzero
     MATCH "--out: cannot write '/nonexistent-aobest-dir/fig6.json'"

@@ -43,6 +43,17 @@ struct HeldOutResult {
     [[nodiscard]] bool solved() const noexcept { return best.solved(); }
 };
 
+/// The lower end of the Wilson score interval of a success rate measured on
+/// `trials` trials, at `z` standard normal quantiles (z = 0: the rate).
+[[nodiscard]] inline double wilson_lower_bound(double rate, std::size_t trials, double z) {
+    if (z == 0.0) return rate;
+    const double n = static_cast<double>(trials);
+    const double z2n = z * z / n;
+    const double centre = rate + 0.5 * z2n;
+    const double spread = z * std::sqrt(rate * (1.0 - rate) / n + 0.25 * z2n / n);
+    return std::max(0.0, (centre - spread) / (1.0 + z2n));
+}
+
 /// When a candidate passes.
 struct HeldOutRule {
     double min_success = 0.96;  ///< in (0, 1]
@@ -56,18 +67,16 @@ struct HeldOutRule {
         require_non_negative("held_out.z", z);
         if (z > 0.0) require_nonzero_count("held_out.trials", trials);
     }
-};
 
-/// The lower end of the Wilson score interval of a success rate measured on
-/// `trials` trials, at `z` standard normal quantiles (z = 0: the rate).
-[[nodiscard]] inline double wilson_lower_bound(double rate, std::size_t trials, double z) {
-    if (z == 0.0) return rate;
-    const double n = static_cast<double>(trials);
-    const double z2n = z * z / n;
-    const double centre = rate + 0.5 * z2n;
-    const double spread = z * std::sqrt(rate * (1.0 - rate) / n + 0.25 * z2n / n);
-    return std::max(0.0, (centre - spread) / (1.0 + z2n));
-}
+    /// What candidates are ranked by: the rate, or its Wilson lower bound.
+    /// Refuses a `success` outside [0, 1] (the caller's `success_of` gave it).
+    [[nodiscard]] double score(double success) const {
+        if (!(success >= 0.0 && success <= 1.0))
+            detail::refuse("held-out success", detail::describe(success), "must lie in [0, 1]");
+        return wilson_lower_bound(success, trials, z);
+    }
+    [[nodiscard]] bool passes(double score) const noexcept { return score >= min_success; }
+};
 
 /// `success_of(plan)` returns the plan's success rate in [0, 1] on the
 /// held-out grasps. Ties keep the earlier candidate.
@@ -111,12 +120,10 @@ HeldOutResult<typename Planner::plan_type> plan_until_held_out_success(Planner& 
             break;
         }
         const double success = static_cast<double>(success_of(std::as_const(candidate)));
-        if (!(success >= 0.0 && success <= 1.0))
-            detail::refuse("held-out success", detail::describe(success), "must lie in [0, 1]");
+        const double score = rule.score(success);
         ++result.candidates;
-        const double score = wilson_lower_bound(success, rule.trials, rule.z);
         // Every earlier candidate scored below min_success, so a passing one is also the best.
-        const bool passes = score >= rule.min_success;
+        const bool passes = rule.passes(score);
         if (!passes) restart_after(std::as_const(candidate));
         if (score > best_score) {
             result.best = std::move(candidate);
