@@ -93,8 +93,11 @@ CampaignSpec particles_campaign(const Scale& scale) {
     return c;
 }
 
+/// Table I's scenes: the paper's three, and Peg-5D under the wide reading of its tolerance.
+const std::vector<std::string> table_scenes{"peg-5d", "rail-3d", "puzzle-5d", "peg-5d-wide"};
+
 CampaignSpec table_campaign(const Scale& scale, const std::string& eval_backend,
-                            const std::vector<std::size_t>& eval_rollouts) {
+                            const std::vector<std::size_t>& eval_rollouts, const std::vector<std::string>& scenes) {
     CampaignSpec c = campaign_named("table1", scale.quick ? 3.0 : 60.0);
     const std::size_t plans = scale.queries > 0 ? scale.queries : (scale.quick ? 2 : 14);
     // As on the robot: 5 trials per plan, and also 100; then 100 in the planning engine.
@@ -107,10 +110,11 @@ CampaignSpec table_campaign(const Scale& scale, const std::string& eval_backend,
     if (max_queries < plans)
         throw UsageError("--max-queries: value " + std::to_string(max_queries) + " is below the " +
                          std::to_string(plans) + " plans asked for");
-    // Peg-5D under both readings of the paper's tolerance.
-    for (const std::string scene : {"peg-5d", "rail-3d", "puzzle-5d", "peg-5d-wide"})
+    for (const std::string& scene : table_scenes) {
+        if (std::find(scenes.begin(), scenes.end(), scene) == scenes.end()) continue;
         for (const PlannerKind planner : {PlannerKind::est, PlannerKind::ao_best})
             c.groups.push_back(planning_until(group_of(scene, planner, 10, plans, rollouts), plans, max_queries));
+    }
     return c;
 }
 
@@ -341,6 +345,7 @@ int run(int argc, char** argv, const Cluster& cluster) {
     std::size_t workers = cluster.local_workers();
     std::string eval_backend = default_eval_backend();
     std::vector<std::size_t> eval_rollouts;
+    std::vector<std::string> scenes = table_scenes;
     std::string out;
     bool resume = false;
     LeverFlags levers;
@@ -380,6 +385,13 @@ int run(int argc, char** argv, const Cluster& cluster) {
         ->delimiter(',')
         ->check(whole_number(1))
         ->take_all();
+    app.add_option("--scenes", scenes,
+                   "table1: only these scenes' lines, in the table's order (default: all; a line's seeds follow "
+                   "its place among the lines planned)")
+        ->type_name("LIST")
+        ->delimiter(',')
+        ->check(one_of(table_scenes))
+        ->take_all();
     app.add_option("--out", out,
                    "the JSON file rank 0 writes (default CAMPAIGN.json); each task is journaled to FILE.journal as "
                    "it ends (FILE.rankK.journal under mpirun)")
@@ -392,6 +404,8 @@ int run(int argc, char** argv, const Cluster& cluster) {
     app.footer("The departures apply to every line but EST's (the baseline).");
     if (!app.read(argc, argv, cluster.root())) return 0;
     if (out.empty()) out = which + ".json";
+    if (app.count("--scenes") > 0 && which != "table1")
+        throw UsageError("--scenes: chooses Table I's lines; campaign " + which + " has its own");
     if (cluster.root()) require_writable(out, "--out");
     CampaignSpec campaign;
     if (which == "fig4" || which == "fig5") {
@@ -400,7 +414,7 @@ int run(int argc, char** argv, const Cluster& cluster) {
         campaign = particles_campaign(scale);
     } else if (which == "table1") {
         if (eval_rollouts.empty()) eval_rollouts = scale.quick ? std::vector<std::size_t>{5} : std::vector<std::size_t>{5, 100};
-        campaign = table_campaign(scale, eval_backend, eval_rollouts);
+        campaign = table_campaign(scale, eval_backend, eval_rollouts, scenes);
     } else if (which == "fig2") {
         // Quick: an expansion budget with time to spare, so that a loaded
         // machine (CI) still gets the same plan.

@@ -46,6 +46,18 @@ aobest_add_expect_test(campaign.refuses_an_unwritable_out_before_planning EXIT n
     COMMAND $<TARGET_FILE:aobest-campaign> fig6 --quick --out /nonexistent-aobest-dir/fig6.json)
 set_tests_properties(campaign.refuses_an_unwritable_out_before_planning PROPERTIES TIMEOUT 20)
 
+# Table I's lines for some of its scenes only: EST and AO-B-EST for each.
+aobest_add_expect_test(campaign.table1_scenes EXIT 0 MATCH "table1: 2 line.s. over"
+    MATCH_2 "peg-5d +simbody-2 +strict +EST [0-9.]+ .[0-9]+ plans. +AO-B-EST"
+    COMMAND $<TARGET_FILE:aobest-campaign> table1 --quick --scenes peg-5d --eval-rollouts 2
+        --out "${CMAKE_CURRENT_BINARY_DIR}/table1-scenes.json")
+aobest_add_expect_test(campaign.refuses_an_unknown_table1_scene EXIT nonzero
+    MATCH "--scenes: value 'peg-3d' is not one of peg-5d, rail-3d, puzzle-5d, peg-5d-wide"
+    COMMAND $<TARGET_FILE:aobest-campaign> table1 --quick --scenes peg-5d,peg-3d)
+aobest_add_expect_test(campaign.refuses_scenes_outside_table1 EXIT nonzero
+    MATCH "--scenes: chooses Table I's lines; campaign fig6 has its own"
+    COMMAND $<TARGET_FILE:aobest-campaign> fig6 --quick --scenes peg-5d)
+
 aobest_add_expect_test(campaign.refuses_unknown_campaign EXIT nonzero
     MATCH "CAMPAIGN: value 'fig9' is not one of fig4, fig5, fig6, table1, fig2"
     COMMAND $<TARGET_FILE:aobest-campaign> fig9 --quick)
