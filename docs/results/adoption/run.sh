@@ -13,6 +13,7 @@ B=${B:-build/examples/aobest-bench}  # another build's with B=...
 O=docs/results/adoption
 peg3d="--scene peg-3d --backend bullet --planner best --particles 12 --queries 20 --rollouts 200 --time 900 --max-expansions 18000"
 fived60k="--backend bullet --planner best --particles 10 --queries 10 --rollouts 200 --time 1800 --max-expansions 60000"
+fived120k="--backend bullet --planner best --particles 10 --queries 10 --rollouts 200 --time 3600 --max-expansions 120000"
 fived="--backend bullet --planner best --particles 10 --queries 10 --rollouts 200 --time 900 --max-expansions 30000"
 run() {
   local name=$1; shift
@@ -36,6 +37,11 @@ for row in "$@"; do
     peg-5d-hold0.8-30k)             run $row --scene peg-5d $fived --set planner.goal_hold_s=0.8 ;;
     peg-5d-heldout50-executed-hold0.8-60k)
       run $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
+    peg-5d-heldout50-executed-hold0.8-120k)
+      run $row --scene peg-5d $fived120k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
+    peg-5d-heldout50-executed-hold0.8-adopt3-replay-60k)
+      run $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed \
+        --held-out-adopt 3 --held-out-replay ;;
     peg-5d-heldout50-adopt3-replay-30k)
       run $row --scene peg-5d $fived --held-out 50 --held-out-min 0.96 --held-out-adopt 3 --held-out-replay ;;
     puzzle-5d-heldout50-executed-hold0.8-60k)
