@@ -60,8 +60,9 @@ def departures(data):
     levers = data.get("levers") or {}
     parts = list(levers.get("set", []))
     if levers.get("held_out"):
-        parts.append("held-out check on %d grasps at %g%s" % (levers["held_out"], levers["held_out_min_success"],
-                                                           " (Wilson bound)" if levers.get("held_out_z") else ""))
+        parts.append("held-out check on %d grasps at %g%s%s" % (
+            levers["held_out"], levers["held_out_min_success"], " (Wilson bound)" if levers.get("held_out_z") else "",
+            " read as executed" if levers.get("held_out_reading") == "as-executed" else ""))
     if levers.get("shortcut_trials"):
         parts.append("%d shortcut attempts" % levers["shortcut_trials"])
     return "\ndepartures from the paper, every line but EST's: " + ", ".join(parts) if parts else ""
@@ -207,8 +208,10 @@ def draw_table(data, out):
                          colWidths=[0.11, 0.13, 0.11, 0.08, 0.08, 0.19, 0.12, 0.09, 0.09])
         table.auto_set_font_size(False)
         table.set_fontsize(8)
-    ax.set_title("Table I analog: success rates of EST and AO-B-EST (N = 10), %g s per plan" % data["time_budget_s"]
-                 + departures(data), fontsize=9)
+    budget = ("%d expansions per query" % data["iterations"] if data.get("iterations")
+              else "%g s per plan" % data["time_budget_s"])
+    ax.set_title("Table I analog: success rates of EST and AO-B-EST (N = 10), " + budget + departures(data),
+                 fontsize=9)
     save(fig, out, "table1")
 
 
