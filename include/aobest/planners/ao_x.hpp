@@ -47,6 +47,36 @@ struct AnytimeResult {
     }
 };
 
+namespace detail {
+
+/// `plan` becomes the best of `result` (Algorithm 2's c_best = cost(τ)), and
+/// `stop` learns its cost.
+template <class PlanT>
+void keep_as_best(AnytimeResult<PlanT>& result, Termination& stop, PlanT&& plan) {
+    result.cost_history.push_back(Progress{plan.elapsed_s, plan.iterations, plan.nodes, plan.cost});
+    stop.set_best_cost(plan.cost, plan.iterations, plan.nodes);
+    result.best = std::move(plan);
+}
+
+/// Algorithm 2's loop after its first solution: while the budget lasts,
+/// τ = plan(c_best), handed to `take(τ)`, which returns whether it restarted
+/// the tree itself (then a restart round does not restart it again). Ends
+/// at the first round that finds nothing cheaper.
+template <FeasiblePlanner Planner, class Take>
+void improve_while_budget(Planner& planner, Termination& stop, const AoxParams& params,
+                          const AnytimeResult<typename Planner::plan_type>& result, Take&& take) {
+    bool restarted = false;
+    while (!stop.reached(planner.iterations())) {
+        if (!params.reuse_tree && !restarted) planner.restart();
+        planner.prune_above(result.best.cost);
+        auto next = planner.plan(stop, result.best.cost);
+        if (!next.solved()) break;
+        restarted = take(std::move(next));
+    }
+}
+
+}  // namespace detail
+
 template <FeasiblePlanner Planner>
 AnytimeResult<typename Planner::plan_type> ao_x(Planner& planner, Termination& stop, const AoxParams& params = {}) {
     if constexpr (!RefiningPlanner<Planner>) {
@@ -54,20 +84,19 @@ AnytimeResult<typename Planner::plan_type> ao_x(Planner& planner, Termination& s
             detail::refuse("aox.shortcut_trials", std::to_string(params.shortcut_trials),
                            "needs a planner that can refine its solutions (RefiningPlanner)");
     }
-    AnytimeResult<typename Planner::plan_type> result;
-    auto record = [&](typename Planner::plan_type&& plan) {
-        result.cost_history.push_back(Progress{plan.elapsed_s, plan.iterations, plan.nodes, plan.cost});
-        stop.set_best_cost(plan.cost, plan.iterations, plan.nodes);
-        result.best = std::move(plan);
-    };
-    auto solution = [&](typename Planner::plan_type&& plan) {
+    using PlanT = typename Planner::plan_type;
+    AnytimeResult<PlanT> result;
+    auto solution = [&](PlanT&& plan) {
         ++result.rounds;
-        record(std::move(plan));
+        detail::keep_as_best(result, stop, std::move(plan));
         if constexpr (RefiningPlanner<Planner>) {
-            if (params.shortcut_trials == 0) return;
-            auto shorter = planner.refine(stop, params.shortcut_trials);
-            if (shorter.solved() && shorter.cost < result.best.cost) record(std::move(shorter));
+            if (params.shortcut_trials > 0) {
+                auto shorter = planner.refine(stop, params.shortcut_trials);
+                if (shorter.solved() && shorter.cost < result.best.cost)
+                    detail::keep_as_best(result, stop, std::move(shorter));
+            }
         }
+        return false;  // the tree is kept (and pruned) or restarted by the loop
     };
     auto first = planner.plan(stop, std::numeric_limits<double>::infinity());
     if (!first.solved()) {
@@ -75,13 +104,7 @@ AnytimeResult<typename Planner::plan_type> ao_x(Planner& planner, Termination& s
         return result;
     }
     solution(std::move(first));
-    while (!stop.reached(planner.iterations())) {
-        if (!params.reuse_tree) planner.restart();
-        planner.prune_above(result.best.cost);
-        auto next = planner.plan(stop, result.best.cost);
-        if (!next.solved()) break;
-        solution(std::move(next));
-    }
+    detail::improve_while_budget(planner, stop, params, result, solution);
     return result;
 }
 

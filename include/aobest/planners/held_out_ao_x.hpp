@@ -49,12 +49,11 @@ HeldOutAnytimeResult<typename Planner::plan_type> ao_x_held_out(Planner& planner
     if (params.shortcut_trials > 0)
         detail::refuse("aox.shortcut_trials", std::to_string(params.shortcut_trials),
                        "must be 0 with the held-out check (a shortcut solution is not checked)");
-    HeldOutAnytimeResult<typename Planner::plan_type> result;
-    auto record = [&](typename Planner::plan_type&& plan, double success) {
+    using PlanT = typename Planner::plan_type;
+    HeldOutAnytimeResult<PlanT> result;
+    auto keep = [&](PlanT&& plan, double success) {
         ++result.rounds;
-        result.cost_history.push_back(Progress{plan.elapsed_s, plan.iterations, plan.nodes, plan.cost});
-        stop.set_best_cost(plan.cost, plan.iterations, plan.nodes);
-        result.best = std::move(plan);
+        detail::keep_as_best(result, stop, std::move(plan));
         result.best_success = success;
     };
     auto first = plan_until_held_out_success(planner, stop, success_of, rule, restart_after);
@@ -64,22 +63,18 @@ HeldOutAnytimeResult<typename Planner::plan_type> ao_x_held_out(Planner& planner
         result.best = std::move(first.best);
         return result;
     }
-    record(std::move(first.best), first.best_success);
+    keep(std::move(first.best), first.best_success);
     if (!result.passed) return result;
-    bool restarted = false;  // the last candidate was rejected, and the tree restarted after it
-    while (!stop.reached(planner.iterations())) {
-        if (!params.reuse_tree && !restarted) planner.restart();
-        planner.prune_above(result.best.cost);
-        auto next = planner.plan(stop, result.best.cost);
-        if (!next.solved()) break;
+    detail::improve_while_budget(planner, stop, params, result, [&](PlanT&& next) {
         const double success = static_cast<double>(success_of(std::as_const(next)));
         ++result.candidates;
-        restarted = !rule.passes(rule.score(success));
-        if (restarted)
+        const bool rejected = !rule.passes(rule.score(success));
+        if (rejected)
             restart_after(std::as_const(next));
         else
-            record(std::move(next), success);
-    }
+            keep(std::move(next), success);
+        return rejected;
+    });
     return result;
 }
 
