@@ -65,9 +65,6 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
         q["eval_success"] = r.eval_success;
         q["eval_success_as_executed"] = r.eval_success_as_executed;
         q["rollouts"] = rollouts_json(r.eval_rollouts);
-        q["held_out_success"] = r.held_out_success;
-        q["candidates"] = r.candidates;
-        q["held_out_passed"] = r.held_out_passed;
         doc["queries"].push_back(std::move(q));
     }
     Json& s = doc["summary"];

@@ -84,7 +84,7 @@ struct CampaignSpec {
 /// campaign can be extended with more.
 [[nodiscard]] inline std::string describe(const CampaignSpec& c, std::size_t ranks) {
     std::ostringstream s;
-    s << "aobest-campaign journal 2: " << c.name << " on " << c.backend << ", " << c.time_s << " s, " << c.iterations
+    s << "aobest-campaign journal 3: " << c.name << " on " << c.backend << ", " << c.time_s << " s, " << c.iterations
       << " expansions, seed " << c.seed << ", " << ranks << " rank(s);";
     for (const auto& g : c.groups) {
         s << " [" << g.label();
@@ -172,6 +172,7 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
         out.push_back(static_cast<double>(n));
     out.push_back(static_cast<double>(q.planning_grasps.size()));
     for (const Pose& g : q.planning_grasps) pack_pose(out, g);
+    out.insert(out.end(), {q.held_out_success, static_cast<double>(q.candidates), q.held_out_passed ? 1.0 : 0.0});
     return out;
 }
 
@@ -208,6 +209,9 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
         g = unpack_pose(in, i);
         i += 6;
     }
+    r.held_out_success = next();
+    r.candidates = count();
+    r.held_out_passed = next() != 0.0;
     return r;
 }
 

@@ -47,6 +47,14 @@ using Json = nlohmann::ordered_json;
     q["plan_duration_s"] = r.plan_duration_s;
     q["segments"] = r.controls.size();
     q["planning_grasps"] = grasps_json(r.planning_grasps);
+    // The held-out check (planners/held_out_check.hpp), when it ran: the
+    // returned plan's rate on the held-out grasps, how many solutions were
+    // checked, and whether the returned one passed.
+    if (r.candidates > 0) {
+        q["held_out_success"] = r.held_out_success;
+        q["candidates"] = r.candidates;
+        q["held_out_passed"] = r.held_out_passed;
+    }
     return q;
 }
 

@@ -37,6 +37,10 @@ add_test(NAME campaign.levers_in_json
     COMMAND "${CMAKE_COMMAND}" "-DCAMPAIGN=$<TARGET_FILE:aobest-campaign>"
         "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/levers" -P "${CMAKE_CURRENT_SOURCE_DIR}/levers_in_json.cmake")
 
+add_test(NAME campaign.held_out_in_json
+    COMMAND "${CMAKE_COMMAND}" "-DCAMPAIGN=$<TARGET_FILE:aobest-campaign>"
+        "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/held-out" -P "${CMAKE_CURRENT_SOURCE_DIR}/held_out_in_json.cmake")
+
 aobest_add_expect_test(campaign.refuses_levers_without_their_lines EXIT nonzero
     MATCH "--shortcut: shortcuts AO-B-EST lines, and campaign fig6 has none"
     COMMAND $<TARGET_FILE:aobest-campaign> fig6 --quick --shortcut 10)
