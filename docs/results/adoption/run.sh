@@ -37,6 +37,16 @@ for row in "$@"; do
     peg-5d-hold0.8-30k)             run $row --scene peg-5d $fived --set planner.goal_hold_s=0.8 ;;
     peg-5d-heldout50-executed-hold0.8-60k)
       run $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
+    peg-5d-heldout200-executed-hold0.8-60k)
+      run $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 200 --held-out-min 0.96 --held-out-reading as-executed ;;
+    puzzle-5d-heldout200-executed-hold0.8-60k)
+      run $row --scene puzzle-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 200 --held-out-min 0.96 --held-out-reading as-executed ;;
+    peg-5d-heldout200-executed-hold0.8-adopt3-replay-60k)
+      run $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 200 --held-out-min 0.96 --held-out-reading as-executed \
+        --held-out-adopt 3 --held-out-replay ;;
+    puzzle-5d-heldout200-executed-hold0.8-adopt3-replay-60k)
+      run $row --scene puzzle-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 200 --held-out-min 0.96 --held-out-reading as-executed \
+        --held-out-adopt 3 --held-out-replay ;;
     peg-5d-heldout50-executed-hold0.8-120k)
       run $row --scene peg-5d $fived120k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
     peg-5d-heldout50-executed-hold0.8-adopt3-replay-60k)
