@@ -187,6 +187,10 @@ if(TARGET aobest-bench)
                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/harness/eval_json_consistent.py
                 -DFAILURES=${CMAKE_CURRENT_SOURCE_DIR}/harness/rollout_failures_counts.py
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/harness/eval_json.cmake)
+        # The scripts that make the docs' tables, on files of known figures.
+        add_test(NAME harness.tables_from_known_files
+            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/harness/tables_from_known_files.py
+                ${CMAKE_CURRENT_BINARY_DIR}/tables)
     endif()
     if(TARGET aobest::bullet AND TARGET aobest::simbody)
         aobest_add_expect_test(harness.cross_engine_rollouts EXIT 0
