@@ -34,6 +34,16 @@ for row in "$@"; do
     peg-5d-heldout50-hold0.8-30k)
       run $row --scene peg-5d $fived --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 ;;
     peg-5d-30k)                     run $row --scene peg-5d $fived ;;
+    peg-5d-polar-30k)               run $row --scene peg-5d $fived --set 'planner.belief_sampling="polar"' ;;
+    peg-5d-polar-heldout50-executed-hold0.8-60k)
+      run $row --scene peg-5d $fived60k --set 'planner.belief_sampling="polar"' --set planner.goal_hold_s=0.8 \
+        --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
+    peg-5d-polar-heldout200-executed-hold0.8-adopt3-replay-60k)
+      run $row --scene peg-5d $fived60k --set 'planner.belief_sampling="polar"' --set planner.goal_hold_s=0.8 \
+        --held-out 200 --held-out-min 0.96 --held-out-reading as-executed --held-out-adopt 3 --held-out-replay ;;
+    puzzle-5d-polar-heldout50-executed-hold0.8-60k)
+      run $row --scene puzzle-5d $fived60k --set 'planner.belief_sampling="polar"' --set planner.goal_hold_s=0.8 \
+        --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;
     peg-5d-hold0.8-30k)             run $row --scene peg-5d $fived --set planner.goal_hold_s=0.8 ;;
     peg-5d-heldout50-executed-hold0.8-60k)
       run $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 50 --held-out-min 0.96 --held-out-reading as-executed ;;

@@ -12,7 +12,6 @@
 
 #include <cmath>
 #include <cstddef>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -68,9 +67,7 @@ namespace detail {
         for (double& x : u) x = rng.uniform();
         return u;
     }
-    std::vector<std::size_t> strata(count);
-    std::iota(strata.begin(), strata.end(), std::size_t{0});
-    for (std::size_t i = count; i > 1; --i) std::swap(strata[i - 1], strata[rng.below(i)]);  // Fisher-Yates
+    const std::vector<std::size_t> strata = shuffled_strata(count, rng);
     for (std::size_t i = 0; i < count; ++i)
         u[i] = (static_cast<double>(strata[i]) + rng.uniform()) / static_cast<double>(count);
     return u;

@@ -10,6 +10,18 @@
 //    point inside each. Each particle is still marginally a draw of the
 //    noise, but the cloud reaches into both tails of every axis, where
 //    i.i.d. draws of 10 often leave gaps a plan then does not cover.
+//  - polar (a departure from the paper): the same on the single axes, but
+//    on the two pairs a fresh grasp fails by (docs/benchmarks.md, "Robust
+//    plans in 5 DoF"), the lateral offset (x, y) and the tilt (rx, ry), when
+//    both axes of a pair are free, the N particles take the N equiprobable
+//    strata of the pair's radius, the k-th stratum at k golden angles from a
+//    uniform start (a sunflower). A Latin hypercube stratifies each axis but
+//    not the radius: one in six of its draws of ten has no particle beyond
+//    2σ of lateral offset (i.i.d. draws: one in four), while 13.5 % of
+//    grasps lie there.
+//    Polar strata always put one particle beyond the radius' 90 % quantile
+//    (2.15σ), and the outer ones around the circle; each particle is still
+//    marginally a draw of the noise.
 
 #include "aobest/belief/contact_spread.hpp"
 #include "aobest/belief/particle_belief.hpp"
@@ -19,9 +31,11 @@
 #include "aobest/sampling/random.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <memory>
-#include <numeric>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,30 +65,67 @@ struct GraspNoise {
     return {translation, rotation_exp(rotation)};
 }
 
-enum class BeliefSampling { independent, stratified };
+enum class BeliefSampling { independent, stratified, polar };
 
 [[nodiscard]] inline const char* to_string(BeliefSampling s) {
-    return s == BeliefSampling::stratified ? "stratified" : "independent";
+    switch (s) {
+        case BeliefSampling::stratified: return "stratified";
+        case BeliefSampling::polar: return "polar";
+        case BeliefSampling::independent: break;
+    }
+    return "independent";
 }
 
 namespace detail {
 
-// `count` grasp errors, one Latin hypercube over the free axes.
+// A uniform point of each of `count` equal strata of [0, 1), in a random
+// order; never 0 (uniform() is in [0, 1), and a 0 would put a quantile at
+// -inf), never 1.
+[[nodiscard]] inline std::vector<double> stratified_unit_draws(std::size_t count, Rng& rng) {
+    const std::vector<std::size_t> strata = shuffled_strata(count, rng);
+    std::vector<double> p(count);
+    for (std::size_t i = 0; i < count; ++i)
+        p[i] = std::min((static_cast<double>(strata[i]) + (1.0 - rng.uniform())) / static_cast<double>(count),
+                        1.0 - 0x1.0p-53);
+    return p;
+}
+
+// `count` grasp errors: one Latin hypercube over the free axes, or with
+// `polar`, polar strata on the lateral and tilt pairs whose two axes are free.
 [[nodiscard]] inline std::vector<Pose> stratified_grasp_errors(const GraspNoise& noise, DofProjection dof,
-                                                               std::size_t count, Rng& rng) {
+                                                               std::size_t count, Rng& rng, bool polar) {
     const AxisMask free = free_axes(dof);
+    std::vector<std::array<int, 2>> pairs;
+    if (polar)
+        for (const std::array<int, 2> pair : {std::array{0, 1}, std::array{3, 4}})
+            if (free[static_cast<std::size_t>(pair[0])] && free[static_cast<std::size_t>(pair[1])]) pairs.push_back(pair);
+    const auto in_a_pair = [&](int axis) {
+        return std::any_of(pairs.begin(), pairs.end(), [&](const auto& pair) { return pair[0] == axis || pair[1] == axis; });
+    };
+    const auto sigma_of = [&](int axis) { return axis < 3 ? noise.translation_sigma_m : noise.rotation_sigma_rad; };
     std::vector<Vector6> offsets(count, Vector6::Zero());
-    std::vector<std::size_t> strata(count);
     for (int axis = 0; axis < 6; ++axis) {
-        if (!free[static_cast<std::size_t>(axis)]) continue;
-        const double sigma = axis < 3 ? noise.translation_sigma_m : noise.rotation_sigma_rad;
-        std::iota(strata.begin(), strata.end(), std::size_t{0});
-        for (std::size_t i = count; i > 1; --i) std::swap(strata[i - 1], strata[rng.below(i)]);  // Fisher-Yates
+        if (!free[static_cast<std::size_t>(axis)] || in_a_pair(axis)) continue;
+        const std::vector<double> p = stratified_unit_draws(count, rng);
+        for (std::size_t i = 0; i < count; ++i) offsets[i][axis] = sigma_of(axis) * normal_quantile(p[i]);
+    }
+    for (const auto& [a, b] : pairs) {
+        // The k-th radius stratum at the angle θ₀ + k × the golden angle (a
+        // sunflower): neighbouring radii point far apart, so the outermost
+        // particles spread around the circle. θ₀ is uniform, so each
+        // particle's direction is uniform and independent of its radius.
+        const std::vector<std::size_t> strata = shuffled_strata(count, rng);
+        const double start = rng.uniform();
         for (std::size_t i = 0; i < count; ++i) {
-            // uniform() is in [0, 1): a zero would put the quantile at -inf.
-            const double u = 1.0 - rng.uniform();
-            const double p = (static_cast<double>(strata[i]) + u) / static_cast<double>(count);
-            offsets[i][axis] = sigma * normal_quantile(std::min(p, 1.0 - 0x1.0p-53));
+            // The radius of a 2D standard normal is Rayleigh: P(r <= ρ) = 1 − exp(−ρ²/2).
+            // Below 1 (the sum may round up to it), where the radius would be infinite.
+            const double p = std::min((static_cast<double>(strata[i]) + rng.uniform()) / static_cast<double>(count),
+                                      1.0 - 0x1.0p-53);
+            const double r = sigma_of(a) * std::sqrt(-2.0 * std::log1p(-p));
+            const double turns = start + static_cast<double>(strata[i]) * (2.0 - std::numbers::phi);
+            const double angle = 2.0 * std::numbers::pi * (turns - std::floor(turns));
+            offsets[i][a] = r * std::cos(angle);
+            offsets[i][b] = r * std::sin(angle);
         }
     }
     std::vector<Pose> out;
@@ -105,7 +156,8 @@ namespace detail {
 
 /// A belief of `count` particles at rest around the set point `start`, with
 /// grasp errors drawn from `noise`, and then contact parameters from
-/// `contact` (none when it is empty), independently or stratified.
+/// `contact` (none when it is empty), independently or stratified (the
+/// contact parameters stratified per parameter under either stratified draw).
 [[nodiscard]] inline ParticleBelief sample_start_belief(const Pose& start, const GraspNoise& noise, DofProjection dof,
                                                         std::size_t count, Rng& rng,
                                                         BeliefSampling sampling = BeliefSampling::independent,
@@ -113,13 +165,13 @@ namespace detail {
     require_nonzero_count("particles", count);
     noise.validate();
     std::vector<Pose> grasps;
-    if (sampling == BeliefSampling::stratified) {
-        grasps = detail::stratified_grasp_errors(noise, dof, count, rng);
+    if (sampling != BeliefSampling::independent) {
+        grasps = detail::stratified_grasp_errors(noise, dof, count, rng, sampling == BeliefSampling::polar);
     } else {
         for (std::size_t i = 0; i < count; ++i) grasps.push_back(sample_grasp_error(noise, dof, rng));
     }
     const std::vector<ContactMaterial> materials =
-        draw_materials(contact, count, rng, sampling == BeliefSampling::stratified);
+        draw_materials(contact, count, rng, sampling != BeliefSampling::independent);
     std::vector<ParticleTraits> traits;
     traits.reserve(count);
     for (std::size_t i = 0; i < count; ++i) traits.push_back({grasps[i], materials[i]});

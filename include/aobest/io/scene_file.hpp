@@ -583,8 +583,8 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     planner.count("guide_nodes", task.planner.guide_nodes, scene_limits::max_guide_nodes);
     planner.number("directed_share", task.planner.directed_share);
     planner.choice("belief_sampling", task.belief_sampling,
-                   std::array{BeliefSampling::independent, BeliefSampling::stratified},
-                   "must be \"independent\" or \"stratified\"");
+                   std::array{BeliefSampling::independent, BeliefSampling::stratified, BeliefSampling::polar},
+                   "must be \"independent\", \"stratified\" or \"polar\"");
     planner.number("time_rate_W", task.time_rate_W);
     planner.number("wrench_fraction", task.margins.wrench_fraction);
     planner.number("noise_scale", task.margins.noise_scale);

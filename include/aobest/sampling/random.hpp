@@ -6,9 +6,13 @@
 // vendor: these give the same numbers with every compiler.
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <numeric>
+#include <utility>
+#include <vector>
 
 namespace aobest {
 
@@ -72,5 +76,14 @@ private:
 
     std::uint64_t state_[4]{};
 };
+
+/// 0, 1, …, count − 1 in a random order (Fisher-Yates): which stratum each
+/// of `count` stratified draws takes.
+[[nodiscard]] inline std::vector<std::size_t> shuffled_strata(std::size_t count, Rng& rng) {
+    std::vector<std::size_t> strata(count);
+    std::iota(strata.begin(), strata.end(), std::size_t{0});
+    for (std::size_t i = count; i > 1; --i) std::swap(strata[i - 1], strata[rng.below(i)]);
+    return strata;
+}
 
 }  // namespace aobest

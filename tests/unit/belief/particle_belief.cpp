@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 using namespace aobest;
@@ -122,6 +124,67 @@ TEST_CASE("stratified draws are still draws of the noise: the spread over many b
     }
     CHECK(std::sqrt(sx / static_cast<double>(count)) == doctest::Approx(0.0025).epsilon(0.02));
     CHECK(std::sqrt(sr / static_cast<double>(count)) == doctest::Approx(0.015).epsilon(0.02));
+}
+
+TEST_CASE("a polar belief stratifies the radius of the lateral and tilt pairs, turns each stratum a golden angle on, and "
+          "stratifies the rest per axis") {
+    const GraspNoise noise{.translation_sigma_m = 0.0025, .rotation_sigma_rad = 0.015};
+    const std::size_t n = 10;
+    const auto stratum = [n](double cdf) { return std::min(n - 1, static_cast<std::size_t>(cdf * static_cast<double>(n))); };
+    // Rayleigh CDF of a pair's radius, and the pair's direction.
+    const auto radius_cdf = [](const Vector3& v) { return 1.0 - std::exp(-0.5 * (v.x() * v.x() + v.y() * v.y())); };
+    const auto direction = [](const Vector3& v) { return std::atan2(v.y(), v.x()); };
+    const double golden_angle = 2.0 * std::numbers::pi * (2.0 - std::numbers::phi);  // 137.5°
+    for (const std::uint64_t seed : {1U, 2U, 3U}) {
+        CAPTURE(seed);
+        Rng rng(seed);
+        const ParticleBelief b = sample_start_belief(Pose{}, noise, DofProjection::spatial5, n, rng, BeliefSampling::polar);
+        std::vector<int> z(n, 0);
+        std::vector<std::vector<double>> by_stratum(2, std::vector<double>(n, std::nan("")));  // lateral, tilt
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vector3 t = b.grasp_error(i).position / noise.translation_sigma_m;
+            const Vector3 r = rotation_log(b.grasp_error(i).orientation) / noise.rotation_sigma_rad;
+            for (const auto& [pair, v] : {std::pair{0, t}, std::pair{1, r}}) {
+                double& slot = by_stratum[static_cast<std::size_t>(pair)][stratum(radius_cdf(v))];
+                CHECK(std::isnan(slot));  // one particle per radius stratum
+                slot = direction(v);
+            }
+            ++z[stratum(0.5 * std::erfc(-t.z() / std::sqrt(2.0)))];
+            CHECK(r.z() == 0.0);
+        }
+        for (const int h : z) CHECK(h == 1);
+        for (const auto& angles : by_stratum)
+            for (std::size_t k = 1; k < n; ++k) {
+                CAPTURE(k);
+                const double turn = std::remainder(angles[k] - angles[k - 1] - golden_angle, 2.0 * std::numbers::pi);
+                CHECK(std::abs(turn) < 1e-9);
+            }
+    }
+}
+
+TEST_CASE("polar draws are still draws of the noise, and the default draw is unchanged by them") {
+    const GraspNoise noise{.translation_sigma_m = 0.0025, .rotation_sigma_rad = 0.015};
+    Rng rng(5);
+    double sx = 0.0, sy = 0.0, sr = 0.0;
+    std::size_t count = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const ParticleBelief b = sample_start_belief(Pose{}, noise, DofProjection::spatial5, 10, rng, BeliefSampling::polar);
+        for (std::size_t i = 0; i < b.particle_count(); ++i) {
+            const Pose& e = b.grasp_error(i);
+            sx += e.position.x() * e.position.x();
+            sy += e.position.y() * e.position.y();
+            sr += rotation_log(e.orientation).x() * rotation_log(e.orientation).x();
+            ++count;
+        }
+    }
+    CHECK(std::sqrt(sx / static_cast<double>(count)) == doctest::Approx(0.0025).epsilon(0.02));
+    CHECK(std::sqrt(sy / static_cast<double>(count)) == doctest::Approx(0.0025).epsilon(0.02));
+    CHECK(std::sqrt(sr / static_cast<double>(count)) == doctest::Approx(0.015).epsilon(0.02));
+    // In 3 DoF (x, z, rotation about y) no pair is free: polar is the Latin hypercube, draw for draw.
+    Rng a(7), b(7);
+    const ParticleBelief lhs = sample_start_belief(Pose{}, noise, DofProjection::planar3, 10, a, BeliefSampling::stratified);
+    const ParticleBelief polar = sample_start_belief(Pose{}, noise, DofProjection::planar3, 10, b, BeliefSampling::polar);
+    CHECK(bitwise_equal(lhs, polar));
 }
 
 TEST_CASE("beliefs that descend from one start share one table of traits") {

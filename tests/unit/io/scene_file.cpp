@@ -119,7 +119,7 @@ TEST_CASE("a scene file's errors name the field, the file and line, and the valu
     text = minimal;
     text.insert(text.rfind('}'), ",\n  \"planner\": {\"belief_sampling\": \"lhs\"}\n");
     CHECK(refusal(text) ==
-          "aobest: planner.belief_sampling: value \"lhs\" must be \"independent\" or \"stratified\" (bad.json:7)");
+          "aobest: planner.belief_sampling: value \"lhs\" must be \"independent\", \"stratified\" or \"polar\" (bad.json:7)");
     text = minimal;
     text.insert(text.rfind('}'), ",\n  \"planner\": {\"goal_bias\": 1}\n");
     CHECK(refusal(text).find("planner.goal_bias: value 1 must be < 1") != std::string::npos);
