@@ -96,16 +96,17 @@ namespace detail {
                                                                std::size_t count, Rng& rng, bool polar) {
     const AxisMask free = free_axes(dof);
     std::vector<std::array<int, 2>> pairs;
+    AxisMask paired{};
     if (polar)
-        for (const std::array<int, 2> pair : {std::array{0, 1}, std::array{3, 4}})
-            if (free[static_cast<std::size_t>(pair[0])] && free[static_cast<std::size_t>(pair[1])]) pairs.push_back(pair);
-    const auto in_a_pair = [&](int axis) {
-        return std::any_of(pairs.begin(), pairs.end(), [&](const auto& pair) { return pair[0] == axis || pair[1] == axis; });
-    };
+        for (const auto& [a, b] : {std::array{0, 1}, std::array{3, 4}})
+            if (free[static_cast<std::size_t>(a)] && free[static_cast<std::size_t>(b)]) {
+                pairs.push_back({a, b});
+                paired[static_cast<std::size_t>(a)] = paired[static_cast<std::size_t>(b)] = true;
+            }
     const auto sigma_of = [&](int axis) { return axis < 3 ? noise.translation_sigma_m : noise.rotation_sigma_rad; };
     std::vector<Vector6> offsets(count, Vector6::Zero());
     for (int axis = 0; axis < 6; ++axis) {
-        if (!free[static_cast<std::size_t>(axis)] || in_a_pair(axis)) continue;
+        if (!free[static_cast<std::size_t>(axis)] || paired[static_cast<std::size_t>(axis)]) continue;
         const std::vector<double> p = stratified_unit_draws(count, rng);
         for (std::size_t i = 0; i < count; ++i) offsets[i][axis] = sigma_of(axis) * normal_quantile(p[i]);
     }
