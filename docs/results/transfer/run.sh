@@ -7,27 +7,24 @@
 # headed by its command.
 #   docs/results/transfer/run.sh ROW...    (rows: the names below)
 cd "$(dirname "$0")/../../.."
-B=${B:-build/examples/aobest-bench}  # another build's with B=...
 O=docs/results/transfer
 table1='contact_spread={"friction":[0.1,0.3],"stiffness_N_per_m":[1e5,1e6],"damping_Ns_per_m":[50,500]}'
 stiff='contact_spread={"friction":[0.2,0.5],"stiffness_N_per_m":[1e5,1e7],"damping_Ns_per_m":[50,500]}'
 transfer="--backend bullet --eval-backend simbody --planner ao-best --particles 10 --queries 8 --time 900 --max-expansions 20000 --rollouts 30"
 check="--held-out 50 --held-out-min 0.96 --held-out-reading as-executed"
-run() {
-  local name=$1; shift
-  { echo "\$ aobest-bench $* --threads ${T:-2} --json $O/$name.json"; $B "$@" --threads ${T:-2} --json $O/$name.json; } > $O/$name.txt 2>&1
-}
+THREADS=2
+. docs/results/bench_row.sh
 for row in "$@"; do
   case $row in
-    peg-5d-spread-table1)             run $row --scene peg-5d $transfer --set "$table1" ;;
-    peg-5d-spread-stiff-friction)     run $row --scene peg-5d $transfer --set "$stiff" ;;
-    peg-5d-spread-table1-heldout50)   run $row --scene peg-5d $transfer --set "$table1" $check ;;
-    peg-5d-spread-table1-hold2)       run $row --scene peg-5d $transfer --set "$table1" --set planner.goal_hold_s=2 ;;
+    peg-5d-spread-table1)             bench_row $row --scene peg-5d $transfer --set "$table1" ;;
+    peg-5d-spread-stiff-friction)     bench_row $row --scene peg-5d $transfer --set "$stiff" ;;
+    peg-5d-spread-table1-heldout50)   bench_row $row --scene peg-5d $transfer --set "$table1" $check ;;
+    peg-5d-spread-table1-hold2)       bench_row $row --scene peg-5d $transfer --set "$table1" --set planner.goal_hold_s=2 ;;
     peg-5d-spread-table1-heldout50-hold2)
-      run $row --scene peg-5d $transfer --set "$table1" --set planner.goal_hold_s=2 $check ;;
-    puzzle-5d-spread-table1)          run $row --scene puzzle-5d $transfer --set "$table1" ;;
+      bench_row $row --scene peg-5d $transfer --set "$table1" --set planner.goal_hold_s=2 $check ;;
+    puzzle-5d-spread-table1)          bench_row $row --scene puzzle-5d $transfer --set "$table1" ;;
     puzzle-5d-spread-table1-heldout50-hold2)
-      run $row --scene puzzle-5d $transfer --set "$table1" --set planner.goal_hold_s=2 $check ;;
+      bench_row $row --scene puzzle-5d $transfer --set "$table1" --set planner.goal_hold_s=2 $check ;;
     *) echo "unknown row $row" >&2; exit 2 ;;
   esac
 done
