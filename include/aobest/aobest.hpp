@@ -25,10 +25,13 @@
 #include "aobest/sampling/piecewise_linear_velocity.hpp"
 
 #include "aobest/models/assembly_dynamics.hpp"
-#include "aobest/models/assembly_task.hpp"
 #include "aobest/models/assembly_planner.hpp"
+#include "aobest/models/assembly_problem.hpp"
+#include "aobest/models/assembly_task.hpp"
 #include "aobest/models/monte_carlo.hpp"
 #include "aobest/models/particle_goal_ball.hpp"
+#include "aobest/models/planning_dynamics.hpp"
+#include "aobest/models/robust_planning.hpp"
 
 #include "aobest/backends/analytic/planar_box_engine.hpp"
 #include "aobest/backends/analytic/toy_peg.hpp"

@@ -7,8 +7,8 @@
 
 int main() {
     const auto toy = aobest::analytic::toy_peg();
-    const auto dynamics = aobest::make_dynamics(aobest::analytic::PlanarBoxEngine(toy.scene), toy.task);
-    auto planner = aobest::make_best(dynamics, toy.task, toy.task.start_belief(4, 1), 1);
+    const aobest::analytic::PlanarBoxEngine engine(toy.scene);
+    auto planner = aobest::make_problem(engine, engine, toy.task).make_planner(4, 1);
     aobest::Termination stop = aobest::Termination::after_iterations(200);
     const auto plan = planner.plan(stop);
     std::printf("consumer: %zu iterations, %zu nodes\n", plan.iterations, planner.node_count());

@@ -8,6 +8,7 @@
 namespace aobest::test {
 
 using AnalyticDynamics = AssemblyDynamics<analytic::PlanarBoxEngine>;
+using AnalyticPlanning = PlanningDynamics<analytic::PlanarBoxEngine>;
 
 /// A 10 x 50 mm peg with the default driven-body inertia, with one floor box
 /// whose top face is at z = floor_top_m (far below by default: free space).
@@ -36,11 +37,12 @@ namespace aobest::test {
 /// noise 20 mm sideways and 10 mm down, and come to rest there.
 struct FreeSpaceTask {
     AssemblyTask task;
-    AnalyticDynamics dynamics;
+    AnalyticPlanning dynamics;  ///< no margins: it plans and judges alike
 
-    FreeSpaceTask() : task(make_task()), dynamics(make_dynamics(analytic::PlanarBoxEngine(peg_scene()), task)) {}
+    FreeSpaceTask()
+        : task(make_task()), dynamics(make_planning_dynamics(analytic::PlanarBoxEngine(peg_scene()), task)) {}
 
-    [[nodiscard]] AssemblyBest<AnalyticDynamics> planner(std::uint64_t seed, std::size_t particles = 4) const {
+    [[nodiscard]] AssemblyBest<AnalyticPlanning> planner(std::uint64_t seed, std::size_t particles = 4) const {
         return make_best(dynamics, task, task.start_belief(particles, seed), seed);
     }
 

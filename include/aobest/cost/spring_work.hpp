@@ -17,17 +17,11 @@
 // particle). Units: J/s.
 
 #include "aobest/errors.hpp"
-#include "aobest/geometry/pose.hpp"
+#include "aobest/models/impedance.hpp"
 
 #include <algorithm>
 
 namespace aobest {
-
-/// What the dynamics reports per particle and instant for the cost.
-struct ImpedanceSample {
-    Wrench wrench = Wrench::Zero();        ///< h of Eq. 1 [N; N m], world frame
-    Twist frame_twist = Twist::Zero();     ///< ẋ of the controlled frame [m/s; rad/s]
-};
 
 class SpringWork {
 public:

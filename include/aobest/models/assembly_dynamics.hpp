@@ -25,7 +25,7 @@
 #include "aobest/concepts/cost_function.hpp"
 #include "aobest/concepts/dynamics_backend.hpp"
 #include "aobest/cost/spring_work.hpp"
-#include "aobest/detail/thread_pool.hpp"
+#include "aobest/thread_pool.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/set_point_bounds.hpp"
 #include "aobest/models/impedance.hpp"
@@ -92,10 +92,10 @@ public:
     public:
         /// Particles on a pool of its own with `threads` threads (1: on the caller).
         explicit Workspace(std::size_t threads)
-            : own_pool_(threads > 1 ? std::make_unique<detail::ThreadPool>(threads) : nullptr),
+            : own_pool_(threads > 1 ? std::make_unique<ThreadPool>(threads) : nullptr),
               pool_(own_pool_.get()) {}
         /// Particles on `shared` (a planner's pool), or on the caller when null.
-        explicit Workspace(detail::ThreadPool* shared) : pool_(shared) {}
+        explicit Workspace(ThreadPool* shared) : pool_(shared) {}
 
         [[nodiscard]] std::size_t threads() const noexcept { return pool_ != nullptr ? pool_->size() : 1; }
 
@@ -138,8 +138,8 @@ public:
             for (std::size_t t = 0; t < tasks; ++t) f(t);
         }
 
-        std::unique_ptr<detail::ThreadPool> own_pool_;
-        detail::ThreadPool* pool_ = nullptr;
+        std::unique_ptr<ThreadPool> own_pool_;
+        ThreadPool* pool_ = nullptr;
         std::vector<typename Engine::world_type> worlds_;
         std::size_t bodies_per_world_ = 0;
         std::vector<SetPoint> set_points_;   // per step of the current segment, knots included
@@ -166,7 +166,7 @@ public:
     [[nodiscard]] Workspace make_workspace() const { return Workspace(params_.threads); }
     /// A workspace whose particles run on `pool`, or on the caller when null
     /// (models `PoolDynamics`: a planner's one pool serves every level).
-    [[nodiscard]] Workspace make_workspace(detail::ThreadPool* pool) const { return Workspace(pool); }
+    [[nodiscard]] Workspace make_workspace(ThreadPool* pool) const { return Workspace(pool); }
     [[nodiscard]] double time_step() const { return engine_.time_step(); }
     [[nodiscard]] double duration(const SetPointRamp& u) const { return u.duration_s; }
     [[nodiscard]] const Engine& engine() const noexcept { return engine_; }

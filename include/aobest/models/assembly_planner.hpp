@@ -1,11 +1,13 @@
 #pragma once
 // The B-EST planner of an assembly task: the task's goal ball, control
-// sampler and cells around a dynamics made by `make_planning_dynamics`
-// (models/assembly_task.hpp).
+// sampler and cells around its planning model (`make_planning_dynamics`,
+// models/planning_dynamics.hpp). Only a planning model is taken: the judged
+// model would plan against the limits it is judged by.
 
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/models/assembly_task.hpp"
+#include "aobest/models/planning_dynamics.hpp"
 #include "aobest/models/particle_goal_ball.hpp"
 #include "aobest/planners/best.hpp"
 #include "aobest/sampling/grid_cell_map.hpp"
@@ -23,10 +25,12 @@ using GridCellMap6 = GridCellMap<6>;
 template <class Dynamics>
 using AssemblyBest = Best<Dynamics, ParticleGoalBall, PiecewiseLinearVelocity, GridCellMap6>;
 
-/// B-EST over `dynamics` for `task`, from `start`, seeded with `seed`.
-template <class Dynamics>
-[[nodiscard]] AssemblyBest<Dynamics> make_best(const Dynamics& dynamics, const AssemblyTask& task,
-                                               ParticleBelief start, std::uint64_t seed) {
+/// B-EST over the planning model `dynamics` for `task`, from `start`,
+/// seeded with `seed`.
+template <ContactEngine Engine, CostFunction<ImpedanceSample> Cost>
+[[nodiscard]] AssemblyBest<PlanningDynamics<Engine, Cost>> make_best(const PlanningDynamics<Engine, Cost>& dynamics,
+                                                                     const AssemblyTask& task, ParticleBelief start,
+                                                                     std::uint64_t seed) {
     if (task.sampler.dof != task.dof)
         detail::refuse("sampler.dof", std::string(to_string(task.sampler.dof)),
                        "differs from the task's dof " + std::string(to_string(task.dof)));
@@ -36,7 +40,7 @@ template <class Dynamics>
     task.require_poses_within_bounds();
     dynamics.check_start(start);
     dynamics.check_goal(task.goal.goal);
-    return AssemblyBest<Dynamics>(dynamics, ParticleGoalBall(task.planning_goal()),
+    return AssemblyBest<PlanningDynamics<Engine, Cost>>(dynamics, ParticleGoalBall(task.planning_goal()),
                                   PiecewiseLinearVelocity(task.sampler, dynamics.time_step(), task.assembly.bounds),
                                   GridCellMap6(task.cell_size), std::move(start), task.planner,
                                   Rng::derive_seed(seed, 0xB357));

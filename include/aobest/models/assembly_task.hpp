@@ -2,11 +2,10 @@
 // AssemblyTask: everything about one assembly problem besides the physics
 // engine's scene: start and goal, uncertainty, gains and limits, and the
 // planner's set-up. Scenes (the toy peg, the scene files) fill one;
-// `make_dynamics` turns it and a contact engine into the assembly model, and
-// `make_best` (models/assembly_planner.hpp) that model into a B-EST planner.
+// `make_problem` (models/assembly_problem.hpp) turns it and a contact engine
+// into the models plans are planned and judged on, and the planner.
 
 #include "aobest/belief/grasp_noise.hpp"
-#include "aobest/cost/spring_work.hpp"
 #include "aobest/geometry/dof.hpp"
 #include "aobest/models/assembly_dynamics.hpp"
 #include "aobest/models/monte_carlo.hpp"
@@ -107,20 +106,5 @@ struct AssemblyTask {
         return params;
     }
 };
-
-/// The assembly model of `task` over `engine`, as plans are judged: its
-/// impedance, wrench limit and bounds, and the spring-work cost with the
-/// task's time floor.
-template <ContactEngine Engine>
-[[nodiscard]] AssemblyDynamics<Engine> make_dynamics(Engine engine, const AssemblyTask& task) {
-    return AssemblyDynamics<Engine>(std::move(engine), task.assembly, SpringWork(task.time_rate_W));
-}
-
-/// The model the planner integrates: `make_dynamics` with the task's
-/// planning margins (the wrench limit times `margins.wrench_fraction`).
-template <ContactEngine Engine>
-[[nodiscard]] AssemblyDynamics<Engine> make_planning_dynamics(Engine engine, const AssemblyTask& task) {
-    return AssemblyDynamics<Engine>(std::move(engine), task.planning_assembly(), SpringWork(task.time_rate_W));
-}
 
 }  // namespace aobest

@@ -23,7 +23,7 @@
 
 #include "aobest/belief/particle_belief.hpp"
 #include "aobest/concepts/contact_engine.hpp"
-#include "aobest/cost/spring_work.hpp"
+#include "aobest/geometry/pose.hpp"
 #include "aobest/errors.hpp"
 
 #include <algorithm>
@@ -102,6 +102,14 @@ struct WrenchPeak {
     [[nodiscard]] bool exceeds(const WrenchLimits& limits) const noexcept {
         return force_N > limits.max_force_N || torque_Nm > limits.max_torque_Nm;
     }
+};
+
+/// What the model reports to the cost per particle and instant (the
+/// `Sample` of `CostFunction<C, ImpedanceSample>`): any cost of an
+/// impedance-driven part sees this, not only the spring work.
+struct ImpedanceSample {
+    Wrench wrench = Wrench::Zero();        ///< h of Eq. 1 [N; N m], world frame
+    Twist frame_twist = Twist::Zero();     ///< ẋ of the controlled frame [m/s; rad/s]
 };
 
 /// h and the controlled frame's twist (for the cost), plus the lever from the

@@ -17,7 +17,7 @@ namespace {
 // and returns the plan's success rate on 100 fresh rollouts.
 double rollout_success(std::size_t particles, std::uint64_t seed) {
     const auto toy = analytic::toy_peg();
-    const AnalyticDynamics dyn(analytic::PlanarBoxEngine(toy.scene), toy.task.assembly);
+    const auto dyn = make_planning_dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task);
     auto planner = make_best(dyn, toy.task, toy.task.start_belief(particles, seed, particles == 1), seed);
     Termination stop = Termination::after_iterations(60000);
     const auto plan = planner.plan(stop);

@@ -19,7 +19,8 @@ using BulletDynamics = AssemblyDynamics<bullet::BulletEngine>;
 struct PegScene {
     SceneFile file = load_scene_file(std::string(AOBEST_SCENE_DIR) + "/peg-3d.json");
 
-    BulletDynamics dynamics{bullet::BulletEngine(bullet::scene_from(file)), file.task.assembly};
+    PlanningDynamics<bullet::BulletEngine> dynamics =
+        make_planning_dynamics(bullet::BulletEngine(bullet::scene_from(file)), file.task);
 
     /// B-EST on `threads` threads; batches of `batch` expansions.
     [[nodiscard]] auto plan(std::uint64_t seed, std::size_t threads = 1, std::size_t batch = 1) const {

@@ -25,12 +25,12 @@ using Dynamics = AssemblyDynamics<analytic::PlanarBoxEngine>;
 struct Model {
     SceneFile file;
     Dynamics judged;  ///< what rollouts and checks run on
-    AssemblyBest<Dynamics> planner;
+    AssemblyBest<PlanningDynamics<analytic::PlanarBoxEngine>> planner;
 };
 
 Model build(const SceneFile& file) {
     Dynamics judged = make_dynamics(analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task);
-    Dynamics planning =
+    const auto planning =
         make_planning_dynamics(analytic::PlanarBoxEngine(analytic::scene_from(file.planning_scene())), file.task);
     return {file, judged, make_best(planning, file.task, file.task.start_belief(file.particles, 7), 7)};
 }

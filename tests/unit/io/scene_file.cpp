@@ -90,9 +90,9 @@ TEST_CASE("planning may integrate at a coarser step than the scene's, a whole mu
 
 TEST_CASE("toy-peg.json is the built-in toy peg: the same seed plans the same bits") {
     const SceneFile file = load_scene_file(shipped("toy-peg"));
-    const AnalyticDynamics from_file(analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task.assembly);
+    const auto from_file = make_planning_dynamics(analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task);
     const auto toy = analytic::toy_peg();
-    const AnalyticDynamics built_in(analytic::PlanarBoxEngine(toy.scene), toy.task.assembly);
+    const auto built_in = make_planning_dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task);
     auto a = make_best(from_file, file.task, file.task.start_belief(4, 3), 3);
     auto b = make_best(built_in, toy.task, toy.task.start_belief(4, 3), 3);
     Termination sa = Termination::after_iterations(1500), sb = sa;

@@ -172,7 +172,7 @@ TEST_CASE("results do not depend on the number of threads") {
 
 TEST_CASE("a workspace runs its particles on a pool it is given, or on the caller alone") {
     const AnalyticDynamics dynamics = peg_dynamics(-0.06, 2);
-    detail::ThreadPool pool(3);
+    ThreadPool pool(3);
     CHECK(dynamics.make_workspace().threads() == 2);
     CHECK(dynamics.make_workspace(&pool).threads() == 3);
     CHECK(dynamics.make_workspace(nullptr).threads() == 1);

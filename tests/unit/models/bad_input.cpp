@@ -100,7 +100,7 @@ TEST_CASE("empty geometry") {
 TEST_CASE("start in collision") {
     auto toy = analytic::toy_peg();
     toy.task.start.position = Vector3(0.02, 0.0, 0.02);  // peg bottom 5 mm inside the top face
-    const AnalyticDynamics dyn(analytic::PlanarBoxEngine(toy.scene), toy.task.assembly);
+    const auto dyn = make_planning_dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task);
     const ParticleBelief start = toy.task.start_belief(1, 1, true);
     refused([&] { (void)make_best(dyn, toy.task, start, 1); }, "start.particles[0]", "collision");
 }
@@ -118,5 +118,5 @@ TEST_CASE("more threads than a pool may have, in the planner, the dynamics and t
     AssemblyParams assembly;
     assembly.threads = 100000;
     refused([&] { assembly.validate(); }, "threads", "100000");
-    refused([] { detail::ThreadPool pool(max_threads + 1); }, "threads", "257");
+    refused([] { ThreadPool pool(max_threads + 1); }, "threads", "257");
 }

@@ -15,9 +15,9 @@ namespace {
 
 struct ToyPegPlanner {
     analytic::ToyPeg toy = analytic::toy_peg();
-    AnalyticDynamics dynamics{analytic::PlanarBoxEngine(toy.scene), toy.task.assembly};
+    AnalyticPlanning dynamics = make_planning_dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task);
 
-    [[nodiscard]] AssemblyBest<AnalyticDynamics> planner(std::uint64_t seed, std::size_t particles = 6) const {
+    [[nodiscard]] AssemblyBest<AnalyticPlanning> planner(std::uint64_t seed, std::size_t particles = 6) const {
         return make_best(dynamics, toy.task, toy.task.start_belief(particles, seed), seed);
     }
 };
