@@ -45,7 +45,6 @@ public:
     [[nodiscard]] World make_world(std::size_t bodies) const { return {engine_.make_world(bodies), ns_}; }
     [[nodiscard]] double time_step() const { return engine_.time_step(); }
     [[nodiscard]] RigidInertia body_inertia() const { return engine_.body_inertia(); }
-    [[nodiscard]] DofProjection dof() const { return engine_.dof(); }
 
     /// Seconds spent in `step()` by all worlds so far (summed over threads).
     [[nodiscard]] double step_seconds() const { return 1e-9 * static_cast<double>(ns_->load()); }

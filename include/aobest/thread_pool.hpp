@@ -4,6 +4,11 @@
 // must be independent; which thread runs which task is unspecified, so a
 // task's result must depend on its index only (this is what keeps parallel
 // propagation deterministic).
+//
+// Public because planners and dynamics share one: a planner owns the pool of
+// the process and hands it to the workspace of a lone expansion
+// (`PoolDynamics`, concepts/dynamics_backend.hpp), so that the levels of
+// parallelism never nest.
 
 #include "aobest/detail/thread_limit.hpp"
 #include "aobest/errors.hpp"
@@ -18,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-namespace aobest::detail {
+namespace aobest {
 
 class ThreadPool {
 public:
@@ -33,8 +38,8 @@ public:
             for (std::size_t i = 0; i < extra; ++i) workers_.emplace_back([this] { work(); });
         } catch (const std::system_error& e) {
             stop();
-            refuse("threads", std::to_string(threads),
-                   "could not be started (" + std::to_string(workers_.size() + 1) + " were): " + e.what());
+            detail::refuse("threads", std::to_string(threads),
+                           "could not be started (" + std::to_string(workers_.size() + 1) + " were): " + e.what());
         }
     }
 
@@ -125,4 +130,4 @@ private:
     std::exception_ptr error_;
 };
 
-}  // namespace aobest::detail
+}  // namespace aobest

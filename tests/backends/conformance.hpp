@@ -53,6 +53,35 @@ TEST_CASE_TEMPLATE_DEFINE("backend conformance", Fixture, aobest_conformance) {
     using namespace aobest::conformance;
     const double dt_knot = 0.01;
 
+    SUBCASE("propagate overwrites every field of a child that held another belief") {
+        // B-EST reuses its children: a stale particle count, traits, time or
+        // set point must not survive into the next one.
+        const auto dyn = dynamics<Fixture>(-peg_half_length - 0.002);
+        const ParticleBelief from = one_particle({Vector3(0.0, 0.0, 0.0), rotation_about_y(0.0)}, SetPoint{});
+        ParticleBelief stale;
+        for (int k = 0; k < 3; ++k) {
+            Particle p;
+            p.pose.position = Vector3(0.1 * k, -0.2, 0.3);
+            p.twist = Twist::Constant(1.0 + k);
+            p.alive = k != 1;
+            stale.particles.push_back(p);
+        }
+        stale.traits = std::make_shared<const std::vector<ParticleTraits>>(
+            3, ParticleTraits{{Vector3(0.001, 0.0, 0.0), rotation_about_y(0.01)}, {}});
+        stale.set_point.pose.position = Vector3(1.0, 2.0, 3.0);
+        stale.set_point.twist = Twist::Constant(0.5);
+        stale.time_s = 7.0;
+        Twist down = Twist::Zero();
+        down[2] = -0.1;
+        auto ws = dyn.make_workspace();
+        ParticleBelief fresh;
+        const SegmentOutcome a = dyn.propagate(from, SetPointRamp{down, 0.05}, fresh, ws);
+        const SegmentOutcome b = dyn.propagate(from, SetPointRamp{down, 0.05}, stale, ws);
+        CHECK(bitwise_equal(fresh, stale));
+        CHECK(a.cost == b.cost);
+        CHECK(a.removed == b.removed);
+    }
+
     SUBCASE("free-space spring-damper response matches the closed form") {
         const auto dyn = dynamics<Fixture>(-1.0);
         const RigidInertia inertia = dyn.engine().body_inertia();

@@ -2,9 +2,9 @@
 # a layer it must not depend on (docs/design.md, "Layers"):
 #   core (concepts, belief, sampling, cost, planners, models, geometry,
 #         detail, errors.hpp)        includes no io/ and no backends/;
-#   io                               includes no planners/ (but their
-#                                    parameter structs, planners/*_params.hpp,
-#                                    which a scene file fills) and no backends/;
+#   io                               includes no backends/ (it sits above
+#                                    the assembly model: a scene file fills
+#                                    a task and gives its planning problem);
 #   backends/X                       includes no other backend.
 # aobest/aobest.hpp, the umbrella header, may include anything.
 #
@@ -36,7 +36,7 @@ function(forbidden_for layer out)
     if(layer MATCHES "^(core|parameters|concepts|belief|sampling|cost|planners|models|geometry|detail)$")
         set(${out} "io;backends/" PARENT_SCOPE)
     elseif(layer STREQUAL "io")
-        set(${out} "planners;backends/" PARENT_SCOPE)
+        set(${out} "backends/" PARENT_SCOPE)
     elseif(layer MATCHES "^backends/")
         set(${out} "backends/" PARENT_SCOPE)
     else()

@@ -45,6 +45,16 @@ struct DynamicsWithoutPropagate {
     [[nodiscard]] double duration(const Control&) const { return 0.1; }
 };
 
+/// A workspace that cannot be moved into the planner's vector.
+struct DynamicsWithImmovableWorkspace : Dynamics {
+    struct workspace_type {
+        workspace_type() = default;
+        workspace_type(workspace_type&&) = delete;
+    };
+    [[nodiscard]] workspace_type make_workspace() const { return {}; }
+    SegmentOutcome propagate(const Belief&, const Control&, Belief&, workspace_type&) const { return {}; }
+};
+
 /// `propagate` returning the wrong type.
 struct DynamicsWithWrongPropagate : Dynamics {
     double propagate(const Belief&, const Control&, Belief&, workspace_type&) const { return 0.0; }
@@ -96,6 +106,12 @@ struct World {
     [[nodiscard]] double penetration_depth(std::size_t) const { return 0.0; }
 };
 
+/// A world that cannot be moved into the model's vector of worlds.
+struct ImmovableWorld : World {
+    ImmovableWorld() = default;
+    ImmovableWorld(ImmovableWorld&&) = delete;
+};
+
 struct WorldWithoutStep {
     void reset_body(std::size_t, const Pose&, const Twist&) {}
     [[nodiscard]] Pose body_pose(std::size_t) const { return {}; }
@@ -111,7 +127,12 @@ struct EngineOf {
     [[nodiscard]] W make_world(std::size_t) const { return {}; }
     [[nodiscard]] double time_step() const { return 0.001; }
     [[nodiscard]] RigidInertia body_inertia() const { return {}; }
-    [[nodiscard]] DofProjection dof() const { return DofProjection::spatial6; }
+};
+
+/// An engine that cannot be moved into the assembly model.
+struct ImmovableEngine : EngineOf<World> {
+    ImmovableEngine() = default;
+    ImmovableEngine(ImmovableEngine&&) = delete;
 };
 
 /// What AO-x reads of a plan, and a plan without its timing.

@@ -64,12 +64,27 @@ static_assert(!ControlSampler<at::SamplerReturningWrongControl, at::Belief, at::
 static_assert(!CellMap<at::CellsWithoutCostAxis, at::Belief::projection_type>);
 static_assert(!CostFunction<at::CostWithoutTimeRate, at::Sample>);
 static_assert(!ContactEngine<at::EngineOf<at::WorldWithoutStep>>);
+// What the planner and the model move must be movable.
+static_assert(!DynamicsBackend<at::DynamicsWithImmovableWorkspace>);
+static_assert(!ContactEngine<at::EngineOf<at::ImmovableWorld>>);
+static_assert(!ContactEngine<at::ImmovableEngine>);
 static_assert(!GoalRegion<at::Sampler, at::Belief>);
 // AO-x needs to know when and after how much search each solution came.
 static_assert(FeasiblePlanner<at::PlannerOf<at::Plan>>);
 static_assert(!FeasiblePlanner<at::PlannerOf<at::PlanWithoutTiming>>);
 // A cost of the wrong sample type.
 static_assert(!CostFunction<SpringWork, at::Sample>);
+// B-EST for an assembly task is built over its planning model only
+// (models/planning_dynamics.hpp): the judged model is another type.
+template <class D>
+concept AssemblyPlannable = requires(const D& d, const AssemblyTask& task, ParticleBelief start) {
+    make_best(d, task, start, std::uint64_t{1});
+};
+static_assert(AssemblyPlannable<PlanningDynamics<analytic::PlanarBoxEngine>>);
+static_assert(!AssemblyPlannable<AnalyticDynamics>);
+// A cost the factories make from the task's time floor takes it as its one argument.
+static_assert(CostFromTimeRate<SpringWork>);
+static_assert(!CostFromTimeRate<at::Cost>);
 // Shipped types are not models of each other's concepts.
 static_assert(!DynamicsBackend<analytic::PlanarBoxEngine>);
 static_assert(!ContactEngine<AnalyticDynamics>);

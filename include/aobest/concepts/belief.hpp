@@ -4,8 +4,9 @@
 // Semantic contract (not checkable by the compiler):
 //  - A belief is a plain value (`std::semiregular`): copies are independent
 //    and compare bitwise equal to their original; the tree stores one per
-//    node, and `propagate` writes a child into a default-made one that the
-//    planner owns.
+//    node. `propagate` writes a child into a belief the planner owns and
+//    reuses from one expansion to the next, so it overwrites every field
+//    (concepts/dynamics_backend.hpp).
 //  - `particle_count()` is fixed over a plan; `alive_count()` never grows
 //    along a trajectory (removed particles do not come back).
 //  - `projection()` is a pure function of the value: the low-dimensional
@@ -19,7 +20,6 @@ namespace aobest {
 template <class B>
 concept Belief = std::semiregular<B> && requires(const B& belief) {
     typename B::projection_type;
-    requires B::projection_type::RowsAtCompileTime > 0;
     { belief.particle_count() } -> std::convertible_to<std::size_t>;
     { belief.alive_count() } -> std::convertible_to<std::size_t>;
     { belief.projection() } -> std::convertible_to<typename B::projection_type>;

@@ -21,15 +21,16 @@
 //    held during the next `step()`.
 //  - `step()` advances every enabled body by `time_step()` seconds. A body's
 //    result does not depend on the other bodies in the world.
-//  - Locked DoFs (`dof()`) stay exactly at their reset values. The spin
+//  - Locked DoFs (the scene's projection) stay exactly at their reset values. The spin
 //    locked in 5 DoF is about world z (Bullet's angular factor) or about the
 //    object's own axis (Simbody's FreeLine); the two agree to first order in
 //    the tilt, which stays small in assembly.
 //  - `penetration_depth(k)`: the deepest overlap of body k with the
 //    environment (m), 0 when apart.
+//  - The assembly model takes the engine by value and keeps one world per
+//    chunk of particles in a vector: both must be movable.
 
 #include "aobest/belief/particle_traits.hpp"
-#include "aobest/geometry/dof.hpp"
 #include "aobest/geometry/pose.hpp"
 #include "aobest/geometry/rigid_inertia.hpp"
 
@@ -40,12 +41,11 @@
 namespace aobest {
 
 template <class E>
-concept ContactEngine = requires(const E& engine, typename E::world_type& world, std::size_t body, const Pose& pose,
+concept ContactEngine = std::move_constructible<E> && std::movable<typename E::world_type> && requires(const E& engine, typename E::world_type& world, std::size_t body, const Pose& pose,
                                  const Twist& twist, const Wrench& wrench, bool enabled) {
     { engine.make_world(body) } -> std::same_as<typename E::world_type>;
     { engine.time_step() } -> std::convertible_to<double>;
     { engine.body_inertia() } -> std::convertible_to<RigidInertia>;
-    { engine.dof() } -> std::convertible_to<DofProjection>;
     { world.reset_body(body, pose, twist) } -> std::same_as<void>;
     { world.body_pose(body) } -> std::convertible_to<Pose>;
     { world.body_twist(body) } -> std::convertible_to<Twist>;

@@ -6,6 +6,11 @@
 // reached from `from` under `control`, and returns the segment's integrated
 // cost (Eq. 5) and how many particles it removed.
 //
+// `to` is overwritten entirely: B-EST hands in the child of its last
+// expansion, not a default-made belief, so a field `propagate` leaves alone
+// keeps a stale value (the conformance of a backend checks it against a
+// belief with every field stale, tests/unit/models/assembly_dynamics.cpp).
+//
 // Semantic contract:
 //  - Deterministic: the same `from` and `control` give bit-identical `to` and
 //    cost, whatever happened before in the workspace and whatever the number
@@ -13,7 +18,12 @@
 //    stored beliefs.
 //  - The backend object is immutable and may be shared by threads; all
 //    mutable scratch (physics worlds, buffers, worker threads) lives in the
-//    workspace, one per planner. `make_workspace()` is not in the hot loop.
+//    workspace, one per planner (one per expansion of a batch: with
+//    `batch_size > 1` B-EST calls `propagate` concurrently on the one const
+//    backend, each call with its own workspace). `make_workspace()` is not
+//    in the hot loop.
+//  - The planner takes the backend by value and keeps its workspaces in a
+//    vector: both must be movable.
 //  - `duration(control)` (s) is the length of the segment a control drives.
 //  - Controls are plain values (`std::semiregular`): the planner keeps one
 //    per tree node and fills default-made ones as it draws them.
@@ -26,9 +36,7 @@
 
 namespace aobest {
 
-namespace detail {
-class ThreadPool;  // detail/thread_pool.hpp
-}  // namespace detail
+class ThreadPool;  // thread_pool.hpp
 
 /// What one `propagate` call reports besides the child belief.
 struct SegmentOutcome {
@@ -57,6 +65,8 @@ concept DynamicsBackend = requires(const D& dynamics, const typename D::belief_t
                                    typename D::workspace_type& workspace) {
     requires Belief<typename D::belief_type>;
     requires std::semiregular<typename D::control_type>;
+    requires std::move_constructible<D>;
+    requires std::movable<typename D::workspace_type>;
     { dynamics.make_workspace() } -> std::same_as<typename D::workspace_type>;
     { dynamics.propagate(from, control, to, workspace) } -> std::same_as<SegmentOutcome>;
     { dynamics.duration(control) } -> std::convertible_to<double>;
@@ -69,7 +79,7 @@ concept DynamicsBackend = requires(const D& dynamics, const typename D::belief_t
 /// lone expansion, and a null pool to each of a concurrent batch, so the two
 /// levels never nest and never oversubscribe the cores.
 template <class D>
-concept PoolDynamics = DynamicsBackend<D> && requires(const D& dynamics, detail::ThreadPool* pool) {
+concept PoolDynamics = DynamicsBackend<D> && requires(const D& dynamics, ThreadPool* pool) {
     { dynamics.make_workspace(pool) } -> std::same_as<typename D::workspace_type>;
 };
 

@@ -59,7 +59,7 @@
 #include "aobest/concepts/control_sampler.hpp"
 #include "aobest/concepts/dynamics_backend.hpp"
 #include "aobest/concepts/goal_region.hpp"
-#include "aobest/detail/thread_pool.hpp"
+#include "aobest/thread_pool.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/planners/best_params.hpp"
 #include "aobest/planners/closest_nodes.hpp"
@@ -115,7 +115,7 @@ public:
         if constexpr (SpreadCellMap<Cells, typename belief_type::projection_type>)
             cells_.set_spread_cell_size(params.spread_cell);
         batch_.resize(params.batch_size);
-        pool_ = std::make_unique<detail::ThreadPool>(params.threads);
+        pool_ = std::make_unique<ThreadPool>(params.threads);
         for (std::size_t k = 0; k < params.batch_size; ++k) {
             if constexpr (PoolDynamics<Dynamics>)
                 workspaces_.push_back(dynamics_.make_workspace(params.batch_size > 1 ? nullptr : pool_.get()));
@@ -467,7 +467,7 @@ private:
     };
     std::vector<Expansion> batch_;
     std::vector<typename Dynamics::workspace_type> workspaces_;  // one per expansion of a batch
-    std::unique_ptr<detail::ThreadPool> pool_;
+    std::unique_ptr<ThreadPool> pool_;
     belief_type start_;
     tree_type tree_;
     belief_type child_;
