@@ -23,6 +23,7 @@ function(aobest_add_executable name)
 endfunction()
 
 aobest_add_executable(aobest-custom-dynamics custom_dynamics.cpp)
+aobest_add_executable(aobest-custom-cost custom_cost.cpp)
 if(TARGET aobest::bullet)
     aobest_add_executable(aobest-plan-scene-file plan_scene_file.cpp)
 endif()

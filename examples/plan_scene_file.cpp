@@ -1,16 +1,20 @@
-// Plan a scene file with AO-B-EST on Bullet and write the robot-ready
-// trajectory: the library's public headers only, the steps a user's own
-// program takes. (aobest-plan, in the harness, is the same with a command
-// line, a progress line and more options.)
+// Plan a scene file on Bullet and write the robot-ready trajectory: the
+// library's public headers only, the steps a user's own program takes.
+// (aobest-plan, in the benchmark harness, is the same with a command line,
+// a progress line and more options.)
 //
-//   aobest-plan-scene-file examples/scenes/peg-3d.json [SECONDS] [OUT_PREFIX]
+//   aobest-plan-scene-file examples/scenes/peg-3d.json [SECONDS] [OUT_PREFIX] [robust]
 //
-// writes OUT_PREFIX.csv (default peg-3d-plan.csv): time, pose and twist of
-// the controlled frame at 200 Hz, for the robot's Cartesian impedance.
+// plans with AO-B-EST for SECONDS (default: the file's budget), or with
+// `robust` the library's most robust configuration (RobustOptions::robust(),
+// 60 000 expansions: minutes), and writes OUT_PREFIX.csv (default
+// peg-3d-plan.csv): time, pose and twist of the controlled frame at 200 Hz,
+// for the robot's Cartesian impedance.
 
 #include <aobest/aobest.hpp>
 #include <aobest/backends/bullet/from_scene_file.hpp>
 #include <aobest/io/scene_file.hpp>
+#include <aobest/io/scene_problem.hpp>
 #include <aobest/io/trajectory_export.hpp>
 
 #include <cstdio>
@@ -19,31 +23,36 @@
 
 int main(int argc, char** argv) try {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: aobest-plan-scene-file SCENE.json [SECONDS] [OUT_PREFIX]\n");
+        std::fprintf(stderr, "usage: aobest-plan-scene-file SCENE.json [SECONDS] [OUT_PREFIX] [robust]\n");
         return 2;
     }
     const aobest::SceneFile file = aobest::load_scene_file(argv[1]);
-    const double seconds = argc > 2 ? std::stod(argv[2]) : file.time_budget_s;
     const std::string prefix = argc > 3 ? argv[3] : file.task.name + "-plan";
+    const bool robust = argc > 4 && std::string(argv[4]) == "robust";
 
-    // The engine the planner integrates (at planner.time_step_s, with the
-    // planning margins) and the one plans are judged on (the file's step).
-    using Engine = aobest::bullet::BulletEngine;
-    const auto planning = aobest::make_planning_dynamics(Engine(aobest::bullet::scene_from(file.planning_scene())),
-                                                         file.task);
-    const auto judged = aobest::make_dynamics(Engine(aobest::bullet::scene_from(file)), file.task);
+    // The model plans are judged on (the file's step) and the one the
+    // planner integrates (planner.time_step_s, with the planning margins).
+    const auto problem = aobest::make_problem(file, [](const aobest::SceneFile& f) {
+        return aobest::bullet::BulletEngine(aobest::bullet::scene_from(f));
+    });
 
-    // B-EST over N grasps drawn from the uncertainty, made optimal by AO-x.
-    const std::uint64_t seed = 1;
-    auto planner = aobest::make_best(planning, file.task, file.task.start_belief(file.particles, seed), seed);
-    aobest::Termination stop(seconds);
-    const auto result = aobest::ao_x(planner, stop);
+    // AO-B-EST over N grasps drawn from the uncertainty (the paper's
+    // Algorithm 2), or the robust configuration, seeded for a repeatable plan.
+    aobest::RobustOptions options = robust ? aobest::RobustOptions::robust() : aobest::RobustOptions{};
+    if (!robust) {
+        options.planner = aobest::PlannerKind::ao_best;
+        options.particles = file.particles;
+        options.budget.time_s = file.time_budget_s;
+    }
+    if (argc > 2) options.budget.time_s = std::stod(argv[2]);
+    const auto result = aobest::plan_robust(problem, options, /*seed=*/1);
     if (!result.solved()) {
-        std::printf("%s: no plan within %.3g s (%zu expansions)\n", file.task.name.c_str(), seconds,
-                    planner.iterations());
+        std::printf("%s: no plan within %.3g s (%zu expansions)\n", file.task.name.c_str(), options.budget.time_s,
+                    result.iterations);
         return 1;
     }
-    const auto& plan = result.best;
+    const auto& plan = result.plan;
+    const auto& judged = problem.judged;
 
     // Fresh grasps the planner never saw: the share the plan assembles.
     auto workspace = judged.make_workspace();

@@ -47,6 +47,8 @@ aobest_add_test_executable(aobest-unit-tests
     unit/models/particle_goal_ball.cpp
     unit/models/monte_carlo.cpp
     unit/models/bad_input.cpp
+    unit/models/assembly_problem.cpp
+    unit/models/robust_planning.cpp
     unit/planners/search_tree.cpp
     unit/planners/best.cpp
     unit/planners/best_rules.cpp
@@ -80,7 +82,8 @@ aobest_add_test_executable(aobest-analytic-tests
 
 if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
-        backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp backends/bullet/scene_fields.cpp)
+        backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp backends/bullet/scene_fields.cpp
+        backends/bullet/robust_planning.cpp)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
@@ -134,6 +137,12 @@ endif()
 aobest_add_expect_test(examples.custom_dynamics EXIT 0 MATCH "custom dynamics: plan of [0-9]+ segments"
     MATCH_2 "hypotheses end within .0\\.1[78]"
     COMMAND $<TARGET_FILE:aobest-custom-dynamics>)
+
+# docs/extending.md's cost example: AO-B-EST under a cost of one's own,
+# through the documented factory; it exits 0 only with both plans solved.
+aobest_add_expect_test(examples.custom_cost EXIT 0 MATCH "spring work +cost 0\\.[0-9]+"
+    MATCH_2 "force +cost [0-9.]+, [0-9]+ segments"
+    COMMAND $<TARGET_FILE:aobest-custom-cost>)
 
 # The example to copy for a scene file: it plans Peg-3D on Bullet, checks the
 # plan on fresh grasps and writes the 200 Hz trajectory (exit 0 only then).

@@ -58,6 +58,7 @@ void write_json(const std::string& path, const SceneRunner& runner, const Runner
     doc["held_out_z"] = options.held_out_z;
     doc["held_out_adopt"] = options.held_out_adopt;
     doc["held_out_replay"] = options.held_out_replay;
+    doc["goal_hold_s"] = options.goal_hold_s ? Json(*options.goal_hold_s) : Json();
     doc["held_out_reading"] = to_string(options.held_out_reading);
     doc["queries"] = Json::array();
     for (const auto& r : records) {
@@ -112,9 +113,8 @@ int run(int argc, char** argv) {
     app.add_option("--scene-file", scene_file, "plan the scene in a scene file (docs/scene-files.md) instead")
         ->type_name("PATH");
     add_choice(app, "--planner", options.planner, planner_names, "est = one nominal particle");
-    add_choice(app, "--config", options.algorithm1, {{"default", false}, {"paper", true}},
-               "paper plans with the paper's Algorithm 1 as written (parents through the cells only, random "
-               "controls only, one expansion at a time)");
+    add_preset_flag(app, "; paper plans with Algorithm 1 as written: parents through the cells only, random "
+                         "controls only, one expansion at a time");
     app.add_option("--particles", options.particles, "particles of B-EST and AO-B-EST")
         ->type_name("N")
         ->check(whole_number(1))
@@ -163,6 +163,7 @@ int run(int argc, char** argv) {
     app.add_option("--json", json_path, "write every query and the summary to FILE")->type_name("FILE");
     app.add_flag("--list", list, "list scenes and backends");
     add_lever_flags(app, levers);
+    if (const auto preset = preset_in(argc, argv)) take_preset(*preset, options, levers);
     if (!app.read(argc, argv)) return 0;
     if (list) {
         for (const auto& e : scene_registry()) std::cout << e.scene << " (backend " << e.backend << ")\n";
@@ -181,7 +182,7 @@ int run(int argc, char** argv) {
     if (options.shortcut_trials > 0 && options.planner != PlannerKind::ao_best)
         throw UsageError("--shortcut: shortcuts AO-B-EST's solutions between rounds; needs --planner ao-best");
     if (options.algorithm1 && options.batch_size > 1)
-        throw UsageError("--config paper: plans one expansion at a time; drop --batch");
+        throw UsageError("--preset paper: plans one expansion at a time; drop --batch");
     options.threads = threads;
 
     RunnerSettings settings = on_threads(threads);
@@ -203,7 +204,7 @@ int run(int argc, char** argv) {
     }
 
     const TerminalProgress progress;
-    const std::string label = to_string(options.planner) + " " + runner->scene;
+    const std::string label = std::string(to_string(options.planner)) + " " + runner->scene;
     std::vector<QueryRecord> records;
     std::size_t solved = 0;
     stop_on_interrupt();
@@ -220,7 +221,7 @@ int run(int argc, char** argv) {
 
     const Summary summary = summarize(records);
     std::printf("scene %s, backend %s (rollouts on %s), planner %s, particles %zu, %zu queries of %.3g s, %zu rollouts per plan\n",
-                runner->scene.c_str(), backend.c_str(), eval_backend.c_str(), to_string(options.planner).c_str(),
+                runner->scene.c_str(), backend.c_str(), eval_backend.c_str(), std::string(to_string(options.planner)).c_str(),
                 options.planner == PlannerKind::est ? std::size_t{1} : options.particles, queries, options.time_s,
                 options.rollouts);
     std::printf("  solve rate               %.3f\n", summary.solve_rate);

@@ -204,7 +204,9 @@ void write_campaign_json(const std::string& path, const CampaignSpec& c, const S
                      {"held_out_adopt", c.levers.held_out_adopt},
                      {"held_out_replay", c.levers.held_out_replay},
                      {"held_out_reading", to_string(c.levers.held_out_reading)},
-                     {"shortcut_trials", c.levers.shortcut_trials}};
+                     {"shortcut_trials", c.levers.shortcut_trials},
+                     {"goal_hold_s", c.levers.goal_hold_s ? Json(*c.levers.goal_hold_s) : Json()},
+                     {"algorithm1", c.algorithm1}};
     doc["groups"] = Json::array();
     for (std::size_t g = 0; g < c.groups.size(); ++g) {
         const GroupSpec& group = c.groups[g];
@@ -401,6 +403,9 @@ int run(int argc, char** argv, const Cluster& cluster) {
                  "number of ranks, but --queries and --max-queries may grow): a stopped run carries on, a "
                  "finished one is extended");
     add_lever_flags(app, levers);
+    add_preset_flag(app, "; robust's departures apply to every line but EST's, paper's Algorithm 1 to every line");
+    const auto preset = preset_in(argc, argv);
+    if (preset) levers.take_preset(*preset);
     app.footer("The departures apply to every line but EST's (the baseline).");
     if (!app.read(argc, argv, cluster.root())) return 0;
     if (out.empty()) out = which + ".json";
@@ -423,6 +428,12 @@ int run(int argc, char** argv, const Cluster& cluster) {
                              app.count("--iterations") > 0 ? iterations : (scale.quick ? 3000 : 0), seed);
         return 0;
     }
+    // A preset with an expansion budget (robust) brings it; the paper's campaigns keep their own times.
+    if (preset && preset->budget.max_expansions > 0) {
+        if (app.count("--time") == 0) time_s = preset->budget.time_s;
+        if (app.count("--iterations") == 0) iterations = preset->budget.max_expansions;
+    }
+    if (preset) campaign.algorithm1 = preset->algorithm1;
     if (time_s > 0.0) campaign.time_s = time_s;
     campaign.iterations = iterations;
     campaign.seed = seed;

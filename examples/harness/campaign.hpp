@@ -61,7 +61,7 @@ struct GroupSpec {
         return planner == PlannerKind::est ? std::size_t{1} : particles;
     }
     [[nodiscard]] std::string label() const {
-        return scene + " " + to_string(planner) + " N=" + std::to_string(planning_particles());
+        return scene + " " + std::string(to_string(planner)) + " N=" + std::to_string(planning_particles());
     }
 };
 
@@ -73,6 +73,7 @@ struct CampaignSpec {
     std::uint64_t seed = 1;
     std::vector<GroupSpec> groups;
     LeverFlags levers;  ///< departures from the paper; EST lines plan without them
+    bool algorithm1 = false;  ///< every line plans with Algorithm 1 as written (--preset paper)
 };
 
 /// Whether a group plans with the campaign's levers: all but EST, the baseline.
@@ -101,6 +102,8 @@ struct CampaignSpec {
     if (c.levers.held_out_reading != EvaluationSemantics::strict)
         s << " held-out reading " << to_string(c.levers.held_out_reading) << ";";
     if (c.levers.shortcut_trials > 0) s << " shortcut " << c.levers.shortcut_trials << ";";
+    if (c.levers.goal_hold_s) s << " hold " << *c.levers.goal_hold_s << " s;";
+    if (c.algorithm1) s << " algorithm 1;";
     return s.str();
 }
 
@@ -288,6 +291,7 @@ private:
         options.particles = group.particles;
         options.time_s = c.time_s;
         options.iterations = c.iterations;
+        options.algorithm1 = c.algorithm1;
         // Each line takes the departures that apply to its planner; EST none.
         if (group.planner != PlannerKind::est) c.levers.apply_held_out_to(options);
         if (group.planner == PlannerKind::ao_best) options.shortcut_trials = c.levers.shortcut_trials;

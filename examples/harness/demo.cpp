@@ -10,8 +10,10 @@
 //
 //   aobest-demo [--scene peg-3d] [--backend bullet] [--queries 3] [--time 20] [--rollouts 200]
 //               [--seed 1] [--threads 2] [--rate 200] [--out peg-3d-demo] [--html peg-3d-demo.html] [--fresh 50]
+//               [--preset robust]   (the second line plans with the library's named configuration)
 
 #include "cli.hpp"
+#include "lever_flags.hpp"
 #include "plan_page.hpp"
 #include "scenes.hpp"
 #include "terminal_progress.hpp"
@@ -69,7 +71,28 @@ int run(int argc, char** argv) {
     add_threads_flag(app, threads, "threads of each expansion's particles and of the rollouts");
     add_trajectory_flags(app, rate, prefix, "SCENE-demo");
     add_page_flags(app, html, fresh, "PREFIX.html, when three.js is there");
+    add_preset_flag(app, "; the second line plans with it instead of AO-B-EST (its budget unless --time is given)");
+    // The two lines: EST, and AO-B-EST at N = 10 or the preset.
+    QueryOptions est;
+    est.planner = PlannerKind::est;
+    est.particles = 1;
+    QueryOptions robust_line;
+    robust_line.planner = PlannerKind::ao_best;
+    robust_line.particles = 10;
+    LeverFlags levers;
+    const auto preset = preset_in(argc, argv);
+    if (preset) take_preset(*preset, robust_line, levers);
     if (!app.read(argc, argv)) return 0;
+    levers.apply_to(robust_line);
+    for (QueryOptions* line : {&est, &robust_line}) {
+        line->rollouts = rollouts;
+        if (!preset || line == &est || app.count("--time") > 0) {
+            line->time_s = time_s;
+            line->iterations = 0;
+        }
+    }
+    const std::string robust_label = preset ? "preset (N = " + std::to_string(robust_line.particles) + ")"
+                                            : std::string("AO-B-EST (N = 10)");
     if (prefix.empty()) prefix = scene + "-demo";
     require_writable_prefix(prefix);
     // The page by default only where it can be written; asked for, it must be.
@@ -85,23 +108,19 @@ int run(int argc, char** argv) {
     std::vector<Row> rows;
     const QueryRecord* best_plan = nullptr;
     std::vector<QueryRecord> robust;
-    for (const auto& [kind, particles] : {std::pair{PlannerKind::est, std::size_t{1}},
-                                          std::pair{PlannerKind::ao_best, std::size_t{10}}}) {
-        QueryOptions options;
-        options.planner = kind;
-        options.particles = particles;
-        options.time_s = time_s;
-        options.rollouts = rollouts;
+    for (const QueryOptions* line : {&est, &robust_line}) {
+        const QueryOptions& options = *line;
+        const bool is_est = line == &est;
         std::vector<QueryRecord> records;
         std::size_t solved = 0;
         for (std::size_t q = 0; q < queries; ++q) {
             records.push_back(runner->run(options, Rng::derive_seed(seed, q),
-                                          progress.line(to_string(kind), q, queries, solved)));
+                                          progress.line(is_est ? "est" : robust_label, q, queries, solved)));
             solved += records.back().solved ? 1U : 0U;
         }
         progress.clear();
-        rows.push_back({kind == PlannerKind::est ? "EST (N = 1)" : "AO-B-EST (N = 10)", summarize(records)});
-        if (kind == PlannerKind::ao_best) robust = std::move(records);
+        rows.push_back({is_est ? "EST (N = 1)" : robust_label, summarize(records)});
+        if (!is_est) robust = std::move(records);
     }
     std::printf("\n%-18s %8s %14s %12s %16s %12s\n", "planner", "solved", "first plan [s]", "median cost",
                 "success: strict", "as executed");
@@ -116,23 +135,26 @@ int run(int argc, char** argv) {
     for (const QueryRecord& r : robust)
         if (r.solved && (best_plan == nullptr || r.eval_success > best_plan->eval_success)) best_plan = &r;
     if (best_plan == nullptr) {
-        std::printf("no AO-B-EST plan to write\n");
+        std::printf("no %s plan to write\n", robust_label.c_str());
         return 1;
     }
     const SceneFile file = load_scene_file(shipped_scene(scene));
-    const TrajectoryMetadata metadata{{"scene", scene}, {"backend", backend}, {"planner", "ao-best"}, {"particles", "10"}};
+    const TrajectoryMetadata metadata{{"scene", scene},
+                                      {"backend", backend},
+                                      {"planner", std::string(to_string(robust_line.planner))},
+                                      {"particles", std::to_string(robust_line.particles)}};
     const TrajectoryOutput written =
         write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, *best_plan, metadata);
-    std::printf("\nwrote %s.csv and %s.json: the AO-B-EST plan of seed %llu (%.1f %% rollout success strict, %.1f %% "
+    std::printf("\nwrote %s.csv and %s.json: the %s plan of seed %llu (%.1f %% rollout success strict, %.1f %% "
                 "as executed, %.2f s of motion), %zu set points at %.0f Hz\n",
-                prefix.c_str(), prefix.c_str(), static_cast<unsigned long long>(best_plan->seed),
+                prefix.c_str(), prefix.c_str(), robust_label.c_str(), static_cast<unsigned long long>(best_plan->seed),
                 100.0 * best_plan->eval_success, 100.0 * best_plan->eval_success_as_executed,
                 best_plan->plan_duration_s, written.samples, rate);
     if (html.empty()) {
         std::printf("no page of the plan: three.js was not found when aobest was configured (Debian: libjs-three)\n");
         return 0;
     }
-    const PageSummary page = write_plan_page(html, *runner, file, {best_plan->controls, 10, best_plan->seed, false},
+    const PageSummary page = write_plan_page(html, *runner, file, {best_plan->controls, robust_line.particles, best_plan->seed, false},
                                              fresh, rate, plan_metadata(metadata, *best_plan, rate));
     std::printf("wrote %s (%.1f kB): the plan in 3D with its particles and %zu fresh grasps; open it in a browser\n",
                 html.c_str(), static_cast<double>(page.bytes) / 1000.0, page.fresh);

@@ -1,17 +1,22 @@
 #pragma once
 // The flags of the departures from the paper that aobest-bench and
 // aobest-campaign share: scene-file members replaced (`--set`), the held-out
-// check of B-EST's solutions (and the adoption of the grasps it fails) and
-// AO-x's shortcuts. Parsed in one place, so
-// both programs accept and refuse the same values with the same words.
+// check of B-EST's solutions (and the adoption of the grasps it fails), the
+// goal hold and AO-x's shortcuts. Parsed in one place, so both programs
+// accept and refuse the same values with the same words. And `--preset`, the
+// library's named configurations (RobustOptions::paper(), ::robust()), which
+// every planning tool takes.
 
 #include "cli.hpp"
 #include "query.hpp"
 
 #include <aobest/sampling/normal_quantile.hpp>
 
+#include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -27,6 +32,7 @@ struct LeverFlags {
     bool held_out_replay = false;         ///< QueryOptions::held_out_replay
     EvaluationSemantics held_out_reading = EvaluationSemantics::strict;  ///< QueryOptions::held_out_reading
     std::size_t shortcut_trials = 0;      ///< QueryOptions::shortcut_trials
+    std::optional<double> goal_hold_s;    ///< QueryOptions::goal_hold_s (from --preset robust)
 
     /// Refuses what the flags cannot mean together, in both programs' words.
     void check() const {
@@ -38,7 +44,19 @@ struct LeverFlags {
                              "needs --held-out-adopt K > 0");
     }
 
-    /// Puts the held-out check (and its adoption) into `options`.
+    /// Takes the departures of a named configuration as defaults.
+    void take_preset(const RobustOptions& preset) {
+        held_out = preset.held_out.grasps;
+        held_out_min_success = preset.held_out.min_success;
+        held_out_z = preset.held_out.z;
+        held_out_adopt = preset.held_out.adopt;
+        held_out_replay = preset.held_out.replay;
+        held_out_reading = preset.held_out.reading;
+        shortcut_trials = preset.aox.shortcut_trials;
+        goal_hold_s = preset.goal_hold_s;
+    }
+
+    /// Puts the held-out check (and its adoption) and the goal hold into `options`.
     void apply_held_out_to(QueryOptions& options) const {
         options.held_out = held_out;
         options.held_out_min_success = held_out_min_success;
@@ -46,6 +64,7 @@ struct LeverFlags {
         options.held_out_adopt = held_out_adopt;
         options.held_out_replay = held_out_replay;
         options.held_out_reading = held_out_reading;
+        options.goal_hold_s = goal_hold_s;
     }
 
     /// Puts the held-out check and the shortcuts into `options`.
@@ -137,6 +156,58 @@ inline void add_lever_flags(CLI::App& app, LeverFlags& flags) {
         ->check(whole_number())
         ->capture_default_str()
         ->group(group);
+}
+
+/// The library's named configurations, by their --preset names.
+inline const std::vector<std::pair<std::string, RobustOptions>>& presets() {
+    static const std::vector<std::pair<std::string, RobustOptions>> named{{"paper", RobustOptions::paper()},
+                                                                          {"robust", RobustOptions::robust()}};
+    return named;
+}
+
+/// The configuration `--preset NAME` (or `--preset=NAME`) names among
+/// `arguments`, read before the other flags so that every flag given beside
+/// it replaces the preset's value; nothing without the flag.
+[[nodiscard]] inline std::optional<RobustOptions> preset_in(int argc, const char* const* argv) {
+    std::optional<std::string> name;
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view a = argv[i];
+        if (a == "--preset" && i + 1 < argc) name = argv[i + 1];
+        if (a.starts_with("--preset=")) name = std::string(a.substr(9));
+    }
+    if (!name) return std::nullopt;
+    for (const auto& [preset, options] : presets())
+        if (preset == *name) return options;
+    return std::nullopt;  // the flag's own check refuses the name
+}
+
+/// The `--preset` flag (its value is taken by `preset_in` before parsing;
+/// here it is checked and shown in --help).
+inline CLI::Option* add_preset_flag(CLI::App& app, const std::string& what) {
+    std::vector<std::string> names;
+    for (const auto& [name, options] : presets()) names.push_back(name);
+    return app
+        .add_option_function<std::string>(
+            "--preset", [](const std::string&) {},
+            "start from a named configuration, every other flag given replacing its value: paper = the paper's "
+            "Algorithm 1 (B-EST, N = 10, no departure); robust = the most robust plans measured (B-EST, N = 10, "
+            "200 held-out grasps read as executed at 96 %, 3 failures adopted, the rejected plan replayed, the "
+            "goal held 0.8 s, 60000 expansions within 1800 s)" +
+                what)
+        ->type_name("NAME")
+        ->check(one_of(names));
+}
+
+/// A preset's planner, particles, budget and departures into the options and
+/// flags of aobest-bench and aobest-plan, before their flags are read.
+inline void take_preset(const RobustOptions& preset, QueryOptions& options, LeverFlags& levers) {
+    options.planner = preset.planner;
+    options.particles = preset.particles;
+    options.algorithm1 = preset.algorithm1;
+    options.reuse_tree = preset.aox.reuse_tree;
+    options.time_s = preset.budget.time_s;
+    options.iterations = preset.budget.max_expansions;
+    levers.take_preset(preset);
 }
 
 }  // namespace aobest::bench

@@ -69,7 +69,7 @@ Figures measure(const Engine& engine, AssemblyTask task, std::size_t particles, 
     AssemblyParams unbounded = task.assembly;
     unbounded.bounds = SetPointBounds{};
     const AssemblyDynamics<TimedEngine<Engine>> free_dyn(timed, unbounded);
-    const auto dyn = make_dynamics(timed, task);
+    const auto dyn = make_planning_dynamics(timed, task);
 
     // Free space: 20 cm above the scene, sweeping around.
     AssemblyTask lifted = task;
@@ -138,7 +138,7 @@ bool same_costs(const std::vector<double>& a, const std::vector<double>& b) {
 template <class Engine>
 double trivially_parallel_speedup(const Engine& engine, AssemblyTask task, std::size_t iterations) {
     task.planner.threads = 1;
-    const auto dyn = make_dynamics(engine, task);
+    const auto dyn = make_planning_dynamics(engine, task);
     const double alone = timed_best(dyn, task, iterations).first;
     const auto t0 = Clock::now();
     std::thread other([&] { (void)timed_best(dyn, task, iterations); });
@@ -159,7 +159,7 @@ void thread_speedup(const char* backend, const Engine& engine, AssemblyTask task
     task.planner.batch_size = batch;
     for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
         task.planner.threads = threads;
-        const auto dyn = make_dynamics(engine, task);
+        const auto dyn = make_planning_dynamics(engine, task);
         std::tie(seconds[threads - 1], costs[threads - 1]) = timed_best(dyn, task, iterations);
     }
     const double trivial = trivially_parallel_speedup(engine, task, iterations);
@@ -177,7 +177,7 @@ template <class Engine>
 void abandon_saving(const char* backend, const Engine& engine, AssemblyTask task, std::size_t iterations) {
     const TimedEngine<Engine> timed(engine);
     task.assembly.threads = 1;
-    const auto dyn = make_dynamics(timed, task);
+    const auto dyn = make_planning_dynamics(timed, task);
     double physics[2] = {0, 0}, total[2] = {0, 0};
     std::vector<double> costs[2];
     for (const bool abandon : {false, true}) {

@@ -8,6 +8,7 @@
 //               [--html peg-3d-plan.html --fresh 50]
 
 #include "cli.hpp"
+#include "lever_flags.hpp"
 #include "plan_page.hpp"
 #include "scenes.hpp"
 #include "terminal_progress.hpp"
@@ -41,7 +42,8 @@ int run(int argc, char** argv) {
     app.add_option("--backend", backend, "physics backend (default: analytic for a 3-DoF scene, else bullet)")
         ->type_name("B");
     add_choice(app, "--planner", options.planner, planner_names, "est = one nominal particle");
-    app.add_option("--time", time_s, "planning budget in seconds (default: the file's planner.time_budget_s)")
+    app.add_option("--time", time_s,
+                   "planning budget in seconds (default: the file's planner.time_budget_s, or the preset's)")
         ->type_name("S")
         ->check(positive_number());
     app.add_option("--seed", seed, "seed of the planning and the rollouts")
@@ -55,15 +57,23 @@ int run(int argc, char** argv) {
         ->capture_default_str();
     add_trajectory_flags(app, rate, prefix, "SCENE-plan");
     add_page_flags(app, html, fresh, "");
+    add_preset_flag(app, "; without it, AO-B-EST with the file's particles and budget");
+    LeverFlags levers;
+    const auto preset = preset_in(argc, argv);
+    if (preset) take_preset(*preset, options, levers);
     if (!app.read(argc, argv)) return 0;
+    levers.apply_to(options);
 
     const SceneFile file = load_scene_file(path);
     if (backend.empty()) backend = file.task.dof == DofProjection::planar3 ? "analytic" : "bullet";
     const auto runner = scene_file_runner(path, backend, on_threads(threads));
     if (!runner) throw UsageError("--backend: value '" + backend + "' is not a backend of this build");
-    const std::string planner = to_string(options.planner);
-    options.particles = file.particles;
-    options.time_s = time_s > 0.0 ? time_s : file.time_budget_s;
+    const std::string planner(to_string(options.planner));
+    if (!preset) {
+        options.particles = file.particles;
+        options.time_s = file.time_budget_s;
+    }
+    if (time_s > 0.0) options.time_s = time_s;
     if (prefix.empty()) prefix = runner->scene + "-plan";
     require_writable_prefix(prefix);
     if (!html.empty()) require_writable_page(html);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,17 +30,11 @@ namespace aobest::bench {
     return Rng::derive_seed(query_seed, 0xE7A1 + evaluation);
 }
 
-enum class PlannerKind { est, best, ao_best };
+using aobest::PlannerKind;
 
 /// The planners' names on the command line and in the JSON files.
 inline const std::vector<std::pair<std::string, PlannerKind>> planner_names{
     {"est", PlannerKind::est}, {"best", PlannerKind::best}, {"ao-best", PlannerKind::ao_best}};
-
-[[nodiscard]] inline std::string to_string(PlannerKind kind) {
-    for (const auto& [name, value] : planner_names)
-        if (value == kind) return name;
-    return {};
-}
 
 /// Monte-Carlo rollouts of a plan's controls over `rollouts` fresh grasps.
 using Evaluator = std::function<EvaluationResult(const std::vector<SetPointRamp>& controls, std::size_t rollouts,
@@ -70,6 +65,8 @@ struct QueryOptions {
     std::size_t shortcut_trials = 0;  ///< AO-x: AoxParams::shortcut_trials
     /// plan with the paper's Algorithm 1 as written (`algorithm1`)
     bool algorithm1 = false;
+    /// replaces the scene's `planner.goal_hold_s` (RobustOptions::goal_hold_s)
+    std::optional<double> goal_hold_s;
     std::size_t batch_size = 1;         ///< BestParams::batch_size
     /// BestParams::threads; 0 = the scene's AssemblyParams::threads (which
     /// the rollouts use)
@@ -135,91 +132,55 @@ struct QueryRecord {
 
 using ProgressLine = std::function<void(const Progress&)>;
 
+/// The library's options for a query's planning (plan_robust).
+[[nodiscard]] inline RobustOptions robust_options(const QueryOptions& options) {
+    RobustOptions robust;
+    robust.planner = options.planner;
+    robust.particles = options.particles;
+    robust.algorithm1 = options.algorithm1;
+    robust.goal_hold_s = options.goal_hold_s;
+    robust.aox = {.reuse_tree = options.reuse_tree, .shortcut_trials = options.shortcut_trials};
+    robust.held_out = {.grasps = options.held_out,
+                       .min_success = options.held_out_min_success,
+                       .z = options.held_out_z,
+                       .reading = options.held_out_reading,
+                       .adopt = options.held_out_adopt,
+                       .replay = options.held_out_replay};
+    return robust;
+}
+
+/// Plans with `plan_robust` on the planning model `dynamics` under the
+/// query's budget, then evaluates the plan by Monte-Carlo rollouts.
 template <class Dynamics>
 QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const QueryOptions& options,
                       std::uint64_t seed, const ProgressLine& progress) {
-    const bool nominal = options.planner == PlannerKind::est;
     AssemblyTask planning = task;
     planning.planner.batch_size = options.batch_size;
     planning.planner.threads = options.threads > 0 ? options.threads : task.assembly.threads;
-    if (options.algorithm1) planning.planner = algorithm1(planning.planner);
-    ParticleBelief start = task.start_belief(options.particles, seed, nominal);
-    QueryRecord record;
-    auto planner = make_best(dynamics, planning, std::move(start), seed);
     Termination stop(options.time_s, options.iterations > 0 ? options.iterations : Termination::unlimited_iterations);
     stop.stop_when(interrupt_requested);
     if (progress) stop.on_progress(progress, 0.2);
+    const Evaluator check = options.check_with ? options.check_with : [&](const std::vector<SetPointRamp>& controls,
+                                                                          std::size_t rollouts, std::uint64_t s,
+                                                                          EvaluationSemantics reading) {
+        return evaluate_controls(dynamics, task, controls, rollouts, s, reading);
+    };
+    auto result = plan_robust(dynamics, check, planning, robust_options(options), seed, stop);
 
+    QueryRecord record;
     record.seed = seed;
-    typename decltype(planner)::plan_type plan;
-    std::size_t checked = 0;
-    std::vector<Pose> failed;  // the held-out grasps the last candidate failed
-    auto success_of = [&](const auto& candidate) {
-        // With adoption the failures join the next belief, so they must not
-        // judge the plans made with it: each candidate gets grasps of its own.
-        std::uint64_t check_seed = Rng::derive_seed(seed, 0x4E1D);
-        if (options.held_out_adopt > 0) check_seed = Rng::derive_seed(check_seed, checked);
-        ++checked;
-        const EvaluationSemantics reading = options.held_out_reading;
-        const EvaluationResult check =
-            options.check_with ? options.check_with(candidate.controls, options.held_out, check_seed, reading)
-                               : evaluate_controls(dynamics, task, candidate.controls, options.held_out, check_seed,
-                                                   reading);
-        failed.clear();
-        for (const RolloutRecord& r : check.records)
-            if (!r.succeeded(reading)) failed.push_back(r.grasp_error);
-        return check.success_rate(reading);
-    };
-    auto restart_after = [&](const auto& rejected) {
-        const ParticleBelief& root = rejected.beliefs.front();
-        if (options.held_out_adopt == 0 || !root.traits) {
-            planner.restart();
-        } else {
-            ParticleBelief adopted = start_belief_from_traits(
-                task.start, adopt_grasps(*root.traits, failed, task.noise, task.dof, options.held_out_adopt));
-            if (options.held_out_replay)
-                planner.restart(std::move(adopted), rejected.controls, stop);
-            else
-                planner.restart(std::move(adopted));
-        }
-    };
-    const HeldOutRule rule{.min_success = options.held_out_min_success, .z = options.held_out_z,
-                           .trials = options.held_out};
-    const AoxParams aox{.reuse_tree = options.reuse_tree, .shortcut_trials = options.shortcut_trials};
-    auto keep_anytime = [&](auto&& result) {
-        for (const auto& p : result.cost_history) record.cost_history.emplace_back(p.elapsed_s, p.best_cost);
-        if (!result.cost_history.empty()) record.iterations_to_first = result.cost_history.front().iterations;
-        plan = std::move(result.best);
-    };
-    if (options.planner == PlannerKind::ao_best && options.held_out > 0) {
-        auto result = ao_x_held_out(planner, stop, success_of, rule, restart_after, aox);
-        record.held_out_success = result.best_success;
-        record.held_out_passed = result.passed;
-        record.candidates = result.candidates;
-        keep_anytime(std::move(result));
-    } else if (options.planner == PlannerKind::ao_best) {
-        keep_anytime(ao_x(planner, stop, aox));
-    } else if (options.held_out > 0) {
-        auto result = plan_until_held_out_success(planner, stop, success_of, rule, restart_after);
-        record.held_out_success = result.best_success;
-        record.held_out_passed = result.passed;
-        record.candidates = result.candidates;
-        plan = std::move(result.best);
-        if (plan.solved()) record.cost_history.emplace_back(plan.elapsed_s, plan.cost);
-        record.iterations_to_first = plan.iterations;
-    } else {
-        plan = planner.plan(stop);
-        if (plan.solved()) record.cost_history.emplace_back(plan.elapsed_s, plan.cost);
-        record.iterations_to_first = plan.iterations;
-    }
-    record.solved = plan.solved();
-    // The grasps of the tree the plan came from (held-out adoption changes them).
-    const ParticleBelief& planned = record.solved ? plan.beliefs.front() : planner.start();
-    for (std::size_t i = 0; i < planned.particle_count(); ++i) record.planning_grasps.push_back(planned.grasp_error(i));
-    record.iterations = planner.iterations();
-    record.expansions = planner.stats();
-    record.nodes = planner.node_count();
+    for (const Progress& p : result.cost_history) record.cost_history.emplace_back(p.elapsed_s, p.best_cost);
+    record.iterations_to_first = result.iterations_to_first;
+    record.held_out_success = result.check.success;
+    record.held_out_passed = result.check.passed;
+    record.candidates = result.check.candidates;
+    record.solved = result.solved();
+    record.planning_grasps = std::move(result.planning_grasps);
+    record.iterations = result.iterations;
+    record.expansions = result.expansions;
+    record.nodes = result.nodes;
     if (!record.solved || interrupt_requested) return record;  // an interrupted query is thrown away
+    const auto& plan = result.plan;
     record.time_to_first_s = record.cost_history.front().first;
     record.cost = plan.cost;
     record.plan_duration_s = plan.duration_s();

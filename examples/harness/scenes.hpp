@@ -77,11 +77,11 @@ struct SceneEntry {
 /// A runner that plans on `planning` and rolls plans out on `executing` (the
 /// same model, at the scene's time step where planning takes a coarser one);
 /// both are shared by the runner's calls.
-template <class Dynamics>
-SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Dynamics planning,
-                        Dynamics executing) {
-    auto plan_on = std::make_shared<const Dynamics>(std::move(planning));
-    auto run_on = std::make_shared<const Dynamics>(std::move(executing));
+template <class Planning, class Judged>
+SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Planning planning,
+                        Judged executing) {
+    auto plan_on = std::make_shared<const Planning>(std::move(planning));
+    auto run_on = std::make_shared<const Judged>(std::move(executing));
     SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}, {}};
     runner.evaluate = [run_on, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
                                      std::uint64_t seed, EvaluationSemantics semantics) {
@@ -109,13 +109,6 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
         return out;
     };
     return runner;
-}
-
-template <class Dynamics>
-SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask task, Dynamics dynamics) {
-    Dynamics executing = dynamics;
-    return make_runner(std::move(scene), std::move(backend), std::move(task), std::move(dynamics),
-                       std::move(executing));
 }
 
 /// The shipped scene files (examples/scenes/, found through AOBEST_SCENE_DIR).
