@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.21)
 project(aobest
-    VERSION 0.1.0
+    VERSION 0.2.0
     DESCRIPTION "Robust, compliant assembly by optimal belief-space planning (AO-B-EST)"
     LANGUAGES CXX)
 

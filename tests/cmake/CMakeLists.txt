@@ -28,6 +28,14 @@ aobest_add_expect_test(consumer.find_package_missing_component EXIT nonzero
         -B "${CMAKE_CURRENT_BINARY_DIR}/missing_component" "-DCMAKE_PREFIX_PATH=${prefix}")
 set_tests_properties(consumer.find_package_missing_component PROPERTIES FIXTURES_REQUIRED aobest_installed)
 
+# A consumer written for another minor version is refused, not built
+# against an API that moved (SameMinorVersion, cmake/aobest-install.cmake).
+aobest_add_expect_test(consumer.find_package_refuses_another_minor EXIT nonzero
+    MATCH "version: 0\\.2\\.0"
+    COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_SOURCE_DIR}/older_minor"
+        -B "${CMAKE_CURRENT_BINARY_DIR}/older_minor" "-DCMAKE_PREFIX_PATH=${prefix}")
+set_tests_properties(consumer.find_package_refuses_another_minor PROPERTIES FIXTURES_REQUIRED aobest_installed)
+
 aobest_add_expect_test(consumer.add_subdirectory EXIT 0 MATCH "consumer: 200 iterations, [0-9]+ nodes"
     COMMAND "${CMAKE_CTEST_COMMAND}"
         --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/add_subdirectory" "${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory"

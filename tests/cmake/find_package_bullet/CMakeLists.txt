@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.21)
 project(aobest_find_package_bullet_consumer LANGUAGES CXX)
-find_package(aobest 0.1 CONFIG REQUIRED COMPONENTS bullet)
+find_package(aobest 0.2 CONFIG REQUIRED COMPONENTS bullet)
 add_executable(consumer ../consumer_bullet.cpp)
 target_link_libraries(consumer PRIVATE aobest::bullet)
