@@ -51,6 +51,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/planners/best.cpp
     unit/planners/best_rules.cpp
     unit/planners/ao_x.cpp
+    unit/planners/replay.cpp
     unit/planners/held_out_ao_x.cpp
     unit/planners/held_out_check.cpp
     unit/planners/budget.cpp

@@ -14,6 +14,13 @@
 // A rollout that never passes the limit moves the same under both, so one
 // as-executed run with each rollout's peak wrench gives both readings:
 // strict success = as-executed success and a peak within the limit.
+//
+// A plan whose set point leaves the dynamics' bounds (a plan made under other
+// bounds, or rolled out on a scene with tighter ones) cannot be executed
+// there: the dynamics refuses the segment without moving anything. The
+// evaluation stops at that segment and every rollout fails under both
+// readings, with the segment in `RolloutRecord::out_of_bounds_segment`, the
+// set point being the same for all rollouts.
 
 #include "aobest/belief/grasp_noise.hpp"
 #include "aobest/errors.hpp"
@@ -54,14 +61,20 @@ struct RolloutRecord {
     /// the first segment by whose end the strict reading had removed the
     /// rollout (h past the wrench limit); none if it never did
     std::optional<std::size_t> over_limit_segment;
-    double goal_distance_m = 0.0;  ///< d(x_o, x_goal) at the end
-    bool at_rest = false;          ///< within the goal's rest speeds at the end
-    bool assembled = false;        ///< alive, at rest and in the goal ball at the end
+    /// the segment whose set point left the dynamics' bounds, where the
+    /// rollout stopped; none if the whole plan ran
+    std::optional<std::size_t> out_of_bounds_segment;
+    double goal_distance_m = 0.0;  ///< d(x_o, x_goal) at the end (or where it stopped)
+    bool at_rest = false;          ///< within the goal's rest speeds at the end (or where it stopped)
+    /// alive, at rest and in the goal ball at the plan's end; false when the
+    /// plan left the bounds before its end
+    bool assembled = false;
 
     /// Success under `reading`: assembled, and under the strict reading
     /// never over the wrench limit (`both` reads strictly).
     [[nodiscard]] bool succeeded(EvaluationSemantics reading) const noexcept {
-        return assembled && (reading == EvaluationSemantics::as_executed || !over_limit_segment);
+        return assembled && !out_of_bounds_segment &&
+               (reading == EvaluationSemantics::as_executed || !over_limit_segment);
     }
 };
 
@@ -75,6 +88,9 @@ struct EvaluationResult {
     /// rollouts removed in the strict reading: h passed the wrench limit at
     /// some instant (or, rarely, the state stopped being finite)
     std::size_t over_limit = 0;
+    /// rollouts stopped where the plan's set point left the bounds (all of
+    /// them or none: the set point is the same for all)
+    std::size_t out_of_bounds = 0;
     /// per rollout, in the order of the draws
     std::vector<RolloutRecord> records;
 
@@ -127,8 +143,14 @@ EvaluationResult evaluate_plan(const AssemblyDynamics<Engine, Cost>& dynamics,
     const WrenchLimits& limits = dynamics.params().limits;
     std::vector<RolloutRecord> records(rollouts);
     for (std::size_t i = 0; i < rollouts; ++i) records[i].grasp_error = belief.grasp_error(i);
+    std::optional<std::size_t> left_bounds;
     for (std::size_t segment = 0; segment < controls.size(); ++segment) {
-        dynamics.propagate(belief, controls[segment], next, workspace);
+        // Out of bounds nothing moved, and the segments after it would start
+        // from a set point the plan never had: the rollouts stop here.
+        if (!dynamics.propagate(belief, controls[segment], next, workspace).in_bounds) {
+            left_bounds = segment;
+            break;
+        }
         std::swap(belief, next);
         for (std::size_t i = 0; i < rollouts; ++i) {
             RolloutRecord& r = records[i];
@@ -146,10 +168,12 @@ EvaluationResult evaluate_plan(const AssemblyDynamics<Engine, Cost>& dynamics,
         const Particle& p = belief.particles[i];
         RolloutRecord& r = records[i];
         if (executed) r.peak = workspace.peaks()[i];
+        r.out_of_bounds_segment = left_bounds;
         r.goal_distance_m = goal.distance(p);
         r.at_rest = goal.at_rest(p.twist);
-        r.assembled = goal.reached(p);
+        r.assembled = !left_bounds && goal.reached(p);
         result.over_limit += r.over_limit_segment ? 1U : 0U;
+        result.out_of_bounds += r.out_of_bounds_segment ? 1U : 0U;
         result.successes += r.succeeded(EvaluationSemantics::strict) ? 1U : 0U;
         result.successes_as_executed += executed && r.succeeded(EvaluationSemantics::as_executed) ? 1U : 0U;
     }

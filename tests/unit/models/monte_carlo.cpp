@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 using namespace aobest;
@@ -125,4 +126,33 @@ TEST_CASE("Monte-Carlo readings: the workspace goes back to the paper's model af
     }
     // Planning after it removes at the 5 N limit again.
     CHECK(next.alive_count() == 0);
+}
+
+TEST_CASE("Monte-Carlo: a plan whose set point leaves the bounds fails every rollout there, under both readings") {
+    // The press goes 20 mm down, then 20 mm more while the set point holds
+    // its speed: past a floor of the bounds 30 mm down, in segment 1.
+    AssemblyParams params;
+    params.limits = {1e3, 1e3};
+    params.bounds.min_position_m = Vector3(-1.0, -1.0, -0.03);
+    const AnalyticDynamics bounded(analytic::PlanarBoxEngine(peg_scene(floor_top_m)), params);
+    const EvaluationResult both = evaluate(bounded, EvaluationSemantics::both);
+    // Skipping the segment would leave the peg hanging at the start at rest,
+    // where the lift and the waits after it keep it: a success, but not a
+    // run of the plan.
+    CHECK(both.successes == 0);
+    CHECK(both.successes_as_executed == 0);
+    CHECK(both.out_of_bounds == 40);
+    CHECK(both.over_limit == 0);
+    REQUIRE(both.records.size() == 40);
+    for (const RolloutRecord& r : both.records) {
+        CHECK(r.out_of_bounds_segment == std::optional<std::size_t>(1));
+        CHECK_FALSE(r.assembled);
+        CHECK_FALSE(r.succeeded(EvaluationSemantics::strict));
+        CHECK_FALSE(r.succeeded(EvaluationSemantics::as_executed));
+    }
+    const EvaluationResult strict = evaluate(bounded, EvaluationSemantics::strict);
+    CHECK(strict.successes == 0);
+    CHECK(strict.out_of_bounds == 40);
+    // In bounds, nothing is out of them.
+    CHECK(evaluate(with_force_limit(1e3), EvaluationSemantics::both).out_of_bounds == 0);
 }
