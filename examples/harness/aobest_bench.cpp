@@ -230,6 +230,14 @@ int run(int argc, char** argv) {
                 summary.mean_eval_success_all);
     std::printf("                           %.3f as executed (unsolved queries as 0: %.3f)\n",
                 summary.mean_eval_success_as_executed, summary.mean_eval_success_as_executed_all);
+    // Rolled out on another engine or scene (--eval-backend, --set), a plan
+    // may leave the set-point bounds: its rollouts stop there and fail.
+    std::size_t left_bounds = 0;
+    for (const auto& r : records)
+        left_bounds += !r.eval_rollouts.empty() && r.eval_rollouts.front().out_of_bounds_segment ? 1U : 0U;
+    if (left_bounds > 0)
+        std::printf("  left the set-point bounds %zu of %zu plans: their rollouts stopped there and failed\n", left_bounds,
+                    solved);
     if (options.held_out > 0) {
         std::size_t passed = 0;
         for (const auto& r : records) passed += r.held_out_passed ? 1U : 0U;

@@ -169,7 +169,7 @@ int run(int argc, char** argv) {
                          " is not a whole number a JSON reader keeps exactly (0 to 2^53)");
     const auto base_seed = static_cast<std::uint64_t>(file_seed);
     const json::Array& queries = array(group, "queries", line);
-    std::size_t total = 0, strict = 0, executed = 0, plans = 0, agree = 0;
+    std::size_t total = 0, strict = 0, executed = 0, plans = 0, agree = 0, out_of_bounds = 0;
     for (std::size_t q = 0; q < queries.size(); ++q) {
         const std::string where = line + " query " + std::to_string(q);
         const json::Value* selected = queries[q].find("selected");
@@ -183,9 +183,16 @@ int run(int argc, char** argv) {
             return std::lround(std::get<double>(array(queries[q], key, where).at(e).data));
         };
         const long stored_strict = stored("successes"), stored_executed = stored("successes_as_executed");
-        std::printf("query %2zu: %3zu/%zu strict, %3zu/%zu as executed   (stored %s: %ld strict, %ld as executed)\n", q,
-                    r.successes, r.rollouts, r.successes_as_executed, r.rollouts, stored_name.c_str(), stored_strict,
-                    stored_executed);
+        // Rolled out under tighter bounds (--set assembly.bounds...), a plan
+        // may leave them: every rollout stops there and fails.
+        const std::string left_bounds =
+            r.out_of_bounds > 0 ? "   left the bounds in segment " +
+                                      std::to_string(*r.records.front().out_of_bounds_segment) + ": all failed"
+                                : "";
+        std::printf("query %2zu: %3zu/%zu strict, %3zu/%zu as executed   (stored %s: %ld strict, %ld as executed)%s\n",
+                    q, r.successes, r.rollouts, r.successes_as_executed, r.rollouts, stored_name.c_str(), stored_strict,
+                    stored_executed, left_bounds.c_str());
+        out_of_bounds += r.out_of_bounds > 0 ? 1U : 0U;
         agree += static_cast<long>(r.successes) == stored_strict &&
                  static_cast<long>(r.successes_as_executed) == stored_executed;
         ++plans;
@@ -198,6 +205,10 @@ int run(int argc, char** argv) {
     std::printf("%s on %s%s, %zu plans, %zu rollouts: %.1f %% strict, %.1f %% as executed\n", line.c_str(),
                 backend.c_str(), held.c_str(), plans, total, 100.0 * static_cast<double>(strict) / static_cast<double>(total),
                 100.0 * static_cast<double>(executed) / static_cast<double>(total));
+    if (out_of_bounds > 0)
+        std::printf("%zu of %zu plans left the set-point bounds of this scene: their rollouts stopped there and "
+                    "count as failures under both readings\n",
+                    out_of_bounds, plans);
     if (!as_stored) return 0;
     // The same plans, grasps and engine: anything else is a bug in the replay.
     if (agree == plans) {

@@ -84,7 +84,7 @@ struct CampaignSpec {
 /// campaign can be extended with more.
 [[nodiscard]] inline std::string describe(const CampaignSpec& c, std::size_t ranks) {
     std::ostringstream s;
-    s << "aobest-campaign journal 3: " << c.name << " on " << c.backend << ", " << c.time_s << " s, " << c.iterations
+    s << "aobest-campaign journal 4: " << c.name << " on " << c.backend << ", " << c.time_s << " s, " << c.iterations
       << " expansions, seed " << c.seed << ", " << ranks << " rank(s);";
     for (const auto& g : c.groups) {
         s << " [" << g.label();
@@ -217,7 +217,8 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
 
 /// Both readings of a plan's rollouts, then per rollout its grasp (position,
 /// rotation vector), peak force and torque, removal segment (-1: none), goal
-/// distance and whether it assembled.
+/// distance, whether it assembled, and the segment that left the bounds
+/// (-1: none).
 [[nodiscard]] inline std::vector<double> pack(const EvaluationResult& r) {
     std::vector<double> out{static_cast<double>(r.successes), static_cast<double>(r.rollouts),
                             static_cast<double>(r.successes_as_executed)};
@@ -225,7 +226,8 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
         pack_pose(out, x.grasp_error);
         out.insert(out.end(), {x.peak.force_N, x.peak.torque_Nm,
                                x.over_limit_segment ? static_cast<double>(*x.over_limit_segment) : -1.0,
-                               x.goal_distance_m, x.assembled ? 1.0 : 0.0});
+                               x.goal_distance_m, x.assembled ? 1.0 : 0.0,
+                               x.out_of_bounds_segment ? static_cast<double>(*x.out_of_bounds_segment) : -1.0});
     }
     return out;
 }
@@ -236,7 +238,7 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
     RolloutTally t;
     t.strict = {count(0), count(1)};
     t.as_executed = {count(2), count(1)};
-    constexpr std::size_t per_rollout = 11;
+    constexpr std::size_t per_rollout = 12;
     for (std::size_t i = 3; i + per_rollout <= in.size(); i += per_rollout) {
         RolloutRecord x;
         x.grasp_error = unpack_pose(in, i);
@@ -244,6 +246,7 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
         if (in[i + 8] >= 0.0) x.over_limit_segment = static_cast<std::size_t>(in[i + 8]);
         x.goal_distance_m = in[i + 9];
         x.assembled = in[i + 10] != 0.0;
+        if (in[i + 11] >= 0.0) x.out_of_bounds_segment = static_cast<std::size_t>(in[i + 11]);
         t.records.push_back(x);
     }
     return t;

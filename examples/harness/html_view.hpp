@@ -163,13 +163,15 @@ inline void require_inlinable(const std::string& script, const std::string& path
     Json removed = Json::array();
     for (const auto& r : cloud.removed_at) removed.push_back(r ? Json(*r) : Json(nullptr));
     return {{"count", cloud.removed_at.size()}, {"poses", std::move(poses)}, {"removed_at", std::move(removed)},
-            {"mean_force_N", rounded(cloud.mean_force_N, 1e-3)}, {"spring_work_J", rounded(cloud.spring_work_J, 1e-7)}};
+            {"mean_force_N", rounded(cloud.mean_force_N, 1e-3)}, {"spring_work_J", rounded(cloud.spring_work_J, 1e-7)},
+            {"left_bounds_segment", cloud.left_bounds_segment ? Json(*cloud.left_bounds_segment) : Json(nullptr)}};
 }
 
 [[nodiscard]] inline const char* outcome_name(GraspOutcome o) {
     switch (o) {
         case GraspOutcome::success: return "success";
         case GraspOutcome::over_limit: return "over-limit";
+        case GraspOutcome::out_of_bounds: return "out-of-bounds";
         case GraspOutcome::outside_goal: break;
     }
     return "outside-goal";

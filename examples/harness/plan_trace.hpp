@@ -6,6 +6,8 @@
 // rate. The replay is the dynamics' own propagate with its step trace on
 // (Workspace::trace_steps), so what is shown is what planning and
 // evaluation computed, knots and resets included.
+// A plan whose set point leaves the dynamics' bounds is traced up to the
+// segment that leaves them, as replay() and evaluate_plan stop there.
 
 #include <aobest/aobest.hpp>
 #include <aobest/io/trajectory_export.hpp>
@@ -27,11 +29,15 @@ struct CloudTrace {
     std::vector<std::optional<std::size_t>> removed_at;
     std::vector<double> mean_force_N;         ///< per sample: mean |f| of h over the particles still in
     std::vector<double> spring_work_J;        ///< per sample: ∫ mean spring-work rate so far (the cost without its time floor)
-    ParticleBelief end;                       ///< the belief at the end of the plan
+    ParticleBelief end;                       ///< the belief at the end of the plan (or where it left the bounds)
+    /// the segment whose set point left the dynamics' bounds, where the
+    /// trace stops; none if the whole plan is traced
+    std::optional<std::size_t> left_bounds_segment;
 };
 
-/// How a fresh grasp ended, under both readings (monte_carlo.hpp).
-enum class GraspOutcome { success, over_limit, outside_goal };
+/// How a fresh grasp ended, under both readings (monte_carlo.hpp):
+/// out_of_bounds when the plan's set point left the bounds before its end.
+enum class GraspOutcome { success, over_limit, outside_goal, out_of_bounds };
 
 struct FreshTrace {
     CloudTrace cloud;
@@ -56,7 +62,8 @@ namespace view_detail {
 
 /// `belief` replayed through `controls` on `dynamics`; as executed, a
 /// particle keeps moving past the wrench limit and `removed_at` marks where
-/// the strict reading would have removed it.
+/// the strict reading would have removed it. A segment that leaves the
+/// bounds ends the trace with one last sample, at its start.
 template <class Dynamics>
 CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const std::vector<SetPointRamp>& controls,
                        double rate_hz, bool as_executed) {
@@ -76,35 +83,54 @@ CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const st
     std::size_t step = 0;  // global step of the segment's first step
     std::size_t sample = 0;
     double work = 0.0;
+    // Step `global_step`, particle i's state there being `at(i)`: removals,
+    // and a sample where one is wanted (or `always`); returns the mean
+    // spring-work rate of the particles still in.
+    const auto take_step = [&](std::size_t global_step, const auto& at, bool always) {
+        double force = 0.0;
+        double rate = 0.0;
+        std::size_t in = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const StepTrace t = at(i);
+            const bool out = !t.alive || (as_executed && limits.exceeded(t.wrench));
+            if (out && !trace.removed_at[i]) trace.removed_at[i] = sample;
+            if (trace.removed_at[i]) continue;
+            force += t.wrench.template head<3>().norm();
+            rate += t.spring_rate_W;
+            ++in;
+        }
+        const double share = in > 0 ? 1.0 / static_cast<double>(in) : 0.0;
+        if (always || (sample < wanted.size() && wanted[sample] == global_step)) {
+            std::vector<Pose> poses(n);
+            for (std::size_t i = 0; i < n; ++i) poses[i] = at(i).pose;
+            trace.times_s.push_back(static_cast<double>(global_step) * dt);
+            trace.poses.push_back(std::move(poses));
+            trace.mean_force_N.push_back(force * share);
+            trace.spring_work_J.push_back(work);
+            ++sample;
+        }
+        return rate * share;
+    };
     for (std::size_t s = 0; s < controls.size(); ++s) {
-        dynamics.propagate(belief, controls[s], next, workspace);
+        if (!dynamics.propagate(belief, controls[s], next, workspace).in_bounds) {
+            // Nothing moved: the trace ends at the segment's first step, the
+            // belief as the dynamics evaluates it there.
+            trace.left_bounds_segment = s;
+            take_step(step, [&](std::size_t i) {
+                const Particle& p = belief.particles[i];
+                if (!p.alive) return StepTrace{p.pose, Wrench::Zero(), 0.0, false};
+                const ImpedanceEvaluation e = dynamics.impedance().evaluate(p, belief.grasp_error(i), belief.set_point);
+                return StepTrace{p.pose, e.sample.wrench, dynamics.cost().particle_rate(e.sample), p.alive};
+            }, /*always=*/true);
+            break;
+        }
         const std::size_t steps = dynamics.steps_of(controls[s].duration_s);
         const bool last_segment = s + 1 == controls.size();
         // A segment's end knot is the next one's first step.
         for (std::size_t k = 0; k < steps || (last_segment && k == steps); ++k) {
-            double force = 0.0;
-            double rate = 0.0;
-            std::size_t in = 0;
-            for (std::size_t i = 0; i < n; ++i) {
-                const StepTrace& t = workspace.trace()[i * (steps + 1) + k];
-                const bool out = !t.alive || (as_executed && limits.exceeded(t.wrench));
-                if (out && !trace.removed_at[i]) trace.removed_at[i] = sample;
-                if (trace.removed_at[i]) continue;
-                force += t.wrench.template head<3>().norm();
-                rate += t.spring_rate_W;
-                ++in;
-            }
-            const double share = in > 0 ? 1.0 / static_cast<double>(in) : 0.0;
-            if (sample < wanted.size() && wanted[sample] == step + k) {
-                std::vector<Pose> poses(n);
-                for (std::size_t i = 0; i < n; ++i) poses[i] = workspace.trace()[i * (steps + 1) + k].pose;
-                trace.times_s.push_back(static_cast<double>(step + k) * dt);
-                trace.poses.push_back(std::move(poses));
-                trace.mean_force_N.push_back(force * share);
-                trace.spring_work_J.push_back(work);
-                ++sample;
-            }
-            if (k < steps) work += dt * rate * share;
+            const double rate = take_step(step + k, [&](std::size_t i) { return workspace.trace()[i * (steps + 1) + k]; },
+                                          /*always=*/false);
+            if (k < steps) work += dt * rate;
         }
         step += steps;
         std::swap(belief, next);
@@ -128,6 +154,11 @@ FreshTrace trace_fresh_grasps(const Dynamics& dynamics, const AssemblyTask& task
     out.cloud = trace_cloud(dynamics, std::move(belief), controls, rate_hz, /*as_executed=*/true);
     const ParticleGoalBall goal(task.goal);
     for (std::size_t i = 0; i < fresh; ++i) {
+        if (out.cloud.left_bounds_segment) {
+            out.as_executed.push_back(GraspOutcome::out_of_bounds);
+            out.strict.push_back(GraspOutcome::out_of_bounds);
+            continue;
+        }
         const bool assembled = goal.reached(out.cloud.end.particles[i]);
         const bool within = !out.cloud.removed_at[i];
         out.as_executed.push_back(assembled ? GraspOutcome::success : GraspOutcome::outside_goal);

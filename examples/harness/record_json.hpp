@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,25 +62,35 @@ using Json = nlohmann::ordered_json;
 /// An evaluation's rollouts, one column per field: the grasp errors
 /// (`grasps_json`), the peak |force| (N) and |torque| (N m) of each rollout
 /// as executed, the segment by whose end the strict reading removed the
-/// rollout (null: never), the final distance from the goal (m), and whether
-/// it ended assembled (in the goal at rest).
+/// rollout (null: never), the segment whose set point left the bounds and
+/// stopped the rollout, a failure under both readings (null: none), the
+/// final distance from the goal (m), and whether it ended assembled (in the
+/// goal at rest).
 [[nodiscard]] inline Json rollouts_json(const std::vector<RolloutRecord>& records) {
+    const auto segment = [](const std::optional<std::size_t>& s) { return s ? Json(*s) : Json(nullptr); };
     std::vector<Pose> grasps;
     Json force = Json::array();
     Json torque = Json::array();
     Json over_limit = Json::array();
+    Json out_of_bounds = Json::array();
     Json distance = Json::array();
     Json assembled = Json::array();
     for (const auto& r : records) {
         grasps.push_back(r.grasp_error);
         force.push_back(r.peak.force_N);
         torque.push_back(r.peak.torque_Nm);
-        over_limit.push_back(r.over_limit_segment ? Json(*r.over_limit_segment) : Json(nullptr));
+        over_limit.push_back(segment(r.over_limit_segment));
+        out_of_bounds.push_back(segment(r.out_of_bounds_segment));
         distance.push_back(r.goal_distance_m);
         assembled.push_back(r.assembled);
     }
-    return {{"grasps", grasps_json(grasps)}, {"peak_force_N", force},         {"peak_torque_Nm", torque},
-            {"over_limit_segment", over_limit},  {"goal_distance_m", distance}, {"assembled", assembled}};
+    return {{"grasps", grasps_json(grasps)},
+            {"peak_force_N", force},
+            {"peak_torque_Nm", torque},
+            {"over_limit_segment", over_limit},
+            {"out_of_bounds_segment", out_of_bounds},
+            {"goal_distance_m", distance},
+            {"assembled", assembled}};
 }
 
 /// Writes `document` to `path` whole or not at all (OutputFile), two spaces

@@ -6,8 +6,8 @@ queries,
 
   - how the rollouts ended: assembled within the limit, removed by the
     strict reading (and in which segment of the plan, as a share of its
-    length), assembled only as executed, ended outside the goal ball or not
-    at rest;
+    length), assembled only as executed, stopped where the plan's set point
+    left the bounds, ended outside the goal ball or not at rest;
   - whether the failing grasps lie beyond the planning cloud: for each free
     axis of the grasp error, the share of rollouts whose grasp is outside
     the range the planner's N grasps spanned on that axis, for failures and
@@ -60,7 +60,8 @@ def evaluated_queries(data, line, evaluation):
 
 
 def analyse(paths, radius, line=None, evaluation=None):
-    totals = {"rollouts": 0, "strict_success": 0, "removed": 0, "executed_only": 0, "outside": 0, "moving": 0}
+    totals = {"rollouts": 0, "strict_success": 0, "removed": 0, "executed_only": 0, "out_of_bounds": 0,
+              "outside": 0, "moving": 0}
     removal_position = []  # segment index / segments, per removed rollout
     outside_distance = []  # final distance from the goal, per rollout not assembled
     beyond_counts = {"failed": [0, 0], "succeeded": [0, 0]}  # [beyond on some axis, all]
@@ -91,7 +92,11 @@ def analyse(paths, radius, line=None, evaluation=None):
                     removal_position.append(removed_in / max(1, q["segments"]))
                     if assembled:
                         totals["executed_only"] += 1
-                if not assembled:
+                # Files written before rollouts could leave the bounds lack the column.
+                left_bounds = rolled.get("out_of_bounds_segment", [None] * len(fresh))[i] is not None
+                if left_bounds:
+                    totals["out_of_bounds"] += 1
+                elif not assembled:
                     outside_distance.append(rolled["goal_distance_m"][i])
                     if rolled["goal_distance_m"][i] >= radius:
                         totals["outside"] += 1
@@ -155,6 +160,7 @@ def main():
     print("  succeeded, strict:                  %s" % share(totals["strict_success"], n))
     print("  removed by the strict reading:      %s" % share(totals["removed"], n))
     print("    of which assembled as executed:   %s" % share(totals["executed_only"], n))
+    print("  stopped where it left the bounds:   %s" % share(totals["out_of_bounds"], n))
     print("  not assembled, outside the ball:    %s" % share(totals["outside"], n))
     print("  not assembled, in it but moving:    %s" % share(totals["moving"], n))
     if removal_position:

@@ -3,8 +3,9 @@
 each other and against the per-rollout columns: every query with rollouts
 has one entry per rollout in each column; its strict success is the share
 of rollouts assembled and never removed, its as-executed success the share
-assembled; a removal falls within the plan's segments; and the summary
-means are those of the queries.
+assembled; a rollout that left the bounds is never assembled; a removal
+falls within the plan's segments; and the summary means are those of the
+queries.
 Exits non-zero, naming the first disagreement."""
 import json
 import sys
@@ -29,7 +30,8 @@ def main(path, rollouts):
         if not q["solved"]:
             continue
         r = q["rollouts"]
-        for column in ("peak_force_N", "peak_torque_Nm", "over_limit_segment", "goal_distance_m", "assembled"):
+        for column in ("peak_force_N", "peak_torque_Nm", "over_limit_segment", "out_of_bounds_segment",
+                       "goal_distance_m", "assembled"):
             if len(r[column]) != rollouts:
                 fail("query %d: %d entries in %s, not %d" % (k, len(r[column]), column, rollouts))
         if len(r["grasps"]["position_m"]) != rollouts or len(q["planning_grasps"]["position_m"]) == 0:
@@ -46,6 +48,10 @@ def main(path, rollouts):
         for i, s in enumerate(r["over_limit_segment"]):
             if s is not None and not (0 <= s < q["segments"]):
                 fail("query %d rollout %d: removed in segment %r of %d" % (k, i, s, q["segments"]))
+        for i, (a, s) in enumerate(zip(r["assembled"], r["out_of_bounds_segment"])):
+            if s is not None and (a or not 0 <= s < q["segments"]):
+                fail("query %d rollout %d: left the bounds in segment %r of %d, assembled %r"
+                     % (k, i, s, q["segments"], a))
         strict_rates.append(strict)
         executed_rates.append(executed)
     if not strict_rates:

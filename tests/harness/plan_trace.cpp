@@ -62,3 +62,29 @@ TEST_CASE("fresh grasps end, under both readings, as evaluate_plan says") {
     CHECK(over_limit > 0);           // the press shows the strict reading,
     CHECK(over_limit < grasps);      // and not only it
 }
+
+TEST_CASE("a plan that leaves the bounds is traced up to that segment, and its fresh grasps fail there") {
+    analytic::ToyPeg toy = analytic::toy_peg();
+    // The press takes the set point from 40 mm to 28 mm, then to 4 mm: below
+    // this floor of the bounds in its second segment.
+    toy.task.assembly.bounds.min_position_m.z() = 0.02;
+    const auto dynamics = make_dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task);
+    const auto controls = press_down();
+    constexpr std::size_t grasps = 10;
+    auto workspace = dynamics.make_workspace();
+    const EvaluationResult evaluation = evaluate_plan(dynamics, controls, toy.task.start_distribution(),
+                                                      ParticleGoalBall(toy.task.goal), grasps, 11, workspace);
+    const FreshTrace fresh = trace_fresh_grasps(dynamics, toy.task, controls, grasps, 11, 200.0);
+    CHECK(fresh.cloud.left_bounds_segment == std::optional<std::size_t>(1));
+    // The first segment's 0.6 s at 200 Hz, and its end, where the second starts and stops.
+    REQUIRE(fresh.cloud.poses.size() == 121);
+    CHECK(fresh.cloud.times_s.back() == doctest::Approx(0.6));
+    for (std::size_t i = 0; i < grasps; ++i)
+        CHECK(fresh.cloud.poses.back()[i].position == fresh.cloud.end.particles[i].pose.position);
+    REQUIRE(fresh.strict.size() == grasps);
+    for (std::size_t i = 0; i < grasps; ++i) {
+        CHECK(fresh.strict[i] == GraspOutcome::out_of_bounds);
+        CHECK(fresh.as_executed[i] == GraspOutcome::out_of_bounds);
+        CHECK(evaluation.records[i].out_of_bounds_segment == fresh.cloud.left_bounds_segment);
+    }
+}

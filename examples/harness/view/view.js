@@ -14,12 +14,13 @@
   var QUAT = data.quaternion_unit;
   var COLORS = {
     environment: 0x8d99ae, part: 0x2b6cb0, goal: 0x2f9e44, path: 0xe8590c,
-    success: 0x2f9e44, 'over-limit': 0xd62828, 'outside-goal': 0xf08c00
+    success: 0x2f9e44, 'over-limit': 0xd62828, 'outside-goal': 0xf08c00, 'out-of-bounds': 0x7048e8
   };
   var OUTCOME_TEXT = {
     success: 'success: in the goal at rest',
     'over-limit': 'removed at the wrench limit (left there)',
-    'outside-goal': 'ended outside the goal'
+    'outside-goal': 'ended outside the goal',
+    'out-of-bounds': 'stopped where the set point left the bounds'
   };
 
   // --- what the data hold ---------------------------------------------------
@@ -161,6 +162,11 @@
   // --- panels ------------------------------------------------------------------
   function text(s) { return String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;'); }
   var m = data.metadata;
+  // A plan whose set point leaves the bounds is shown up to that segment.
+  function leftBounds(cloud, what) {
+    if (!cloud || cloud.left_bounds_segment === null || cloud.left_bounds_segment === undefined) return '';
+    return what + ': the set point leaves the bounds in segment ' + cloud.left_bounds_segment + ', shown up to there. ';
+  }
   function percent(x) { return (100 * Number(x)).toFixed(1) + ' %'; }
   var rows = [
     ['scene', m.scene + ', ' + m.planner + ', N = ' + m.particles + ', seed ' + m.seed],
@@ -169,7 +175,8 @@
              (m.duration_s ? Number(m.duration_s).toFixed(2) + ' s' : '')],
     ['success', m.rollout_success ? percent(m.rollout_success) + ' of its evaluation (strict)' : ''],
     ['fresh', data.fresh ? m.fresh_grasps + ' grasps: ' + m.fresh_success_strict + ' succeed strict, ' +
-                           m.fresh_success_as_executed + ' as executed' : '']
+                           m.fresh_success_as_executed + ' as executed' : ''],
+    ['bounds', leftBounds(data.planning, 'planning') + leftBounds(data.fresh, 'fresh grasps')]
   ];
   document.getElementById('meta').innerHTML = '<table>' + rows.filter(function (r) { return r[1] !== ''; })
     .map(function (r) { return '<tr><td>' + text(r[0]) + '</td><td>' + text(r[1]) + '</td></tr>'; }).join('') + '</table>';
@@ -187,6 +194,8 @@
     data.fresh ? swatch(COLORS.success, 'fresh: ' + OUTCOME_TEXT.success, true) : '',
     data.fresh ? swatch(COLORS['over-limit'], 'fresh: ' + OUTCOME_TEXT['over-limit'], true) : '',
     data.fresh ? swatch(COLORS['outside-goal'], 'fresh: ' + OUTCOME_TEXT['outside-goal'], true) : '',
+    data.fresh && leftBounds(data.fresh, 'fresh') !== '' ?
+      swatch(COLORS['out-of-bounds'], 'fresh: ' + OUTCOME_TEXT['out-of-bounds'], true) : '',
     '<div>metres, scene frame, z up; grid 10 mm</div>'
   ].join('');
 
