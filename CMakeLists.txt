@@ -15,9 +15,11 @@ option(AOBEST_WITH_SIMBODY "Provide aobest::simbody when Simbody is found" ON)
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 
 # aobest::core: concepts, belief, sampling, cost, planners, the assembly model
-# and the analytic backend. Header-only; needs Eigen only.
+# and the analytic backend. Header-only; needs Eigen, and nlohmann's JSON
+# for the trajectory export (io/trajectory_export.hpp).
 add_library(aobest_core INTERFACE)
 add_library(aobest::core ALIAS aobest_core)
 set_target_properties(aobest_core PROPERTIES EXPORT_NAME core)
@@ -25,7 +27,7 @@ target_include_directories(aobest_core INTERFACE
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(aobest_core INTERFACE cxx_std_20)
-target_link_libraries(aobest_core INTERFACE Eigen3::Eigen Threads::Threads)
+target_link_libraries(aobest_core INTERFACE Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)
 
 # aobest::bullet: the Bullet backend, over Debian's double-precision Bullet
 # (pkg-config module bullet-float64) and tinyobjloader. Only when both are found.

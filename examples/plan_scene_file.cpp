@@ -54,7 +54,7 @@ int main(int argc, char** argv) try {
     const auto samples = aobest::resample_set_points(aobest::SetPoint{file.task.start, aobest::Twist::Zero()},
                                                      plan.controls, file.time_step_s, 200.0);
     std::ofstream csv(prefix + ".csv");
-    aobest::write_trajectory_csv(csv, samples, {{"scene", file.task.name}, {"cost", std::to_string(plan.cost)}});
+    aobest::write_trajectory_csv(csv, samples, {{"scene", file.task.name}, {"cost", plan.cost}});
     std::printf("%s: cost %.4f, %.2f s of motion; %.0f %% of 100 fresh grasps assembled (strict), %.0f %% as "
                 "executed; wrote %s.csv (%zu set points at 200 Hz)\n",
                 file.task.name.c_str(), plan.cost, plan.duration_s(), 100.0 * evaluation.success_rate(),

@@ -60,9 +60,8 @@ aobest_add_test_executable(aobest-unit-tests
     unit/io/trajectory_export.cpp
     unit/io/scene_file.cpp
     unit/io/scene_fields.cpp)
-# nlohmann's parser is the reference the scene reader is tested against.
-find_package(nlohmann_json 3.10 CONFIG REQUIRED)
-target_link_libraries(aobest-unit-tests PRIVATE nlohmann_json::nlohmann_json)
+# nlohmann's parser (which aobest::core brings) is the reference the scene
+# reader is tested against.
 target_compile_definitions(aobest-unit-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
     AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 

@@ -20,12 +20,17 @@ namespace {
 using namespace aobest;
 using namespace aobest::bench;
 
+// A whole number, as plans write it, or as text (plans written before
+// their numbers were JSON numbers).
 [[nodiscard]] std::uint64_t metadata_number(const PlanFile& plan, const std::string& key, const std::string& path) {
+    if (const auto* whole = std::get_if<std::uint64_t>(&plan.metadata.at(key))) return *whole;
     const std::string text = plan.meta(key);
     std::uint64_t value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (error != std::errc{} || end != text.data() + text.size())
-        throw UsageError("--plan: '" + path + "' metadata \"" + key + "\" is '" + text + "', not a whole number");
+    const bool is_text = std::holds_alternative<std::string>(plan.metadata.at(key));
+    if (!is_text || error != std::errc{} || end != text.data() + text.size())
+        throw UsageError("--plan: '" + path + "' metadata \"" + key + "\" is " + (is_text ? "'" + text + "'" : text) +
+                         ", not a whole number");
     return value;
 }
 
@@ -76,7 +81,8 @@ int run(int argc, char** argv) {
     page_plan.seed = metadata_number(plan, "seed", plan_path);
     TrajectoryMetadata metadata;
     for (const char* key : {"scene", "backend", "planner", "particles", "seed", "cost", "duration_s", "rollout_success"})
-        if (!plan.meta(key).empty()) metadata.emplace_back(key, plan.meta(key));  // backend: the one it was planned on
+        if (const auto at = plan.metadata.find(key); at != plan.metadata.end())
+            metadata.emplace_back(key, at->second);  // backend: the one it was planned on
     metadata.emplace_back("scene_file", scene_path);
     const PageSummary page = write_plan_page(html, *runner, file, page_plan, fresh, rate, metadata);
     std::printf("%s on %s: %zu samples at %.0f Hz, %zu planning particles, %zu fresh grasps (%zu succeed strict, %zu "

@@ -120,7 +120,8 @@ int run(int argc, char** argv) {
         return 1;
     }
     const SceneFile file = load_scene_file(shipped_scene(scene));
-    const TrajectoryMetadata metadata{{"scene", scene}, {"backend", backend}, {"planner", "ao-best"}, {"particles", "10"}};
+    const TrajectoryMetadata metadata{
+        {"scene", scene}, {"backend", backend}, {"planner", "ao-best"}, {"particles", std::uint64_t{10}}};
     const TrajectoryOutput written =
         write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, *best_plan, metadata);
     std::printf("\nwrote %s.csv and %s.json: the AO-B-EST plan of seed %llu (%.1f %% rollout success strict, %.1f %% "

@@ -25,6 +25,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace aobest::bench {
@@ -183,7 +184,7 @@ inline void require_inlinable(const std::string& script, const std::string& path
 [[nodiscard]] inline Json page_data(const SceneFile& file, const PlanReplay& replay, const TrajectoryMetadata& metadata,
                                     double rate_hz, const std::string& flag) {
     Json meta = Json::object();
-    for (const auto& [key, value] : metadata) meta[key] = value;
+    for (const auto& [key, value] : metadata) meta[key] = std::visit([](const auto& v) { return Json(v); }, value);
     Json set_points = Json::array();
     for (const TrajectorySample& s : replay.set_points) set_points.push_back(view_detail::pose_ints(s.pose));
     const GoalBallParams& goal = file.task.goal;

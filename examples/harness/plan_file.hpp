@@ -2,15 +2,22 @@
 // A plan as aobest-plan and the demo write it (PREFIX.json, trajectory
 // export): its metadata and its controls, enough to replay it exactly; and
 // the stored form of one control, shared with the campaign files.
-// Errors name --plan, the file and what is wrong.
+// Errors name --plan, the file and what is wrong. Metadata values are read
+// as written, strings or numbers (plans written before they were numbers
+// hold strings), through nlohmann, which keeps a 64-bit seed exact where
+// the scene reader's doubles would not.
 
 #include "cli.hpp"
 
 #include <aobest/errors.hpp>
 #include <aobest/io/json.hpp>
+#include <aobest/io/trajectory_export.hpp>
 #include <aobest/sampling/set_point_ramp.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <string>
@@ -34,14 +41,32 @@ namespace aobest::bench {
 }
 
 struct PlanFile {
-    std::map<std::string, std::string> metadata;
+    std::map<std::string, MetadataValue> metadata;
     std::vector<SetPointRamp> controls;
 
+    /// The value of `key` as text (a number as it reads back), or empty.
     [[nodiscard]] std::string meta(const std::string& key) const {
         const auto at = metadata.find(key);
-        return at == metadata.end() ? std::string() : at->second;
+        if (at == metadata.end()) return {};
+        if (const auto* text = std::get_if<std::string>(&at->second)) return *text;
+        if (const auto* x = std::get_if<double>(&at->second)) return detail::describe(*x);
+        return std::to_string(std::get<std::uint64_t>(at->second));
     }
 };
+
+/// The string and number members of a plan's "metadata", with their types.
+[[nodiscard]] inline std::map<std::string, MetadataValue> read_plan_metadata(const std::string& path) {
+    std::ifstream in(path);
+    const nlohmann::json doc = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    std::map<std::string, MetadataValue> out;
+    if (!doc.is_object() || !doc.contains("metadata") || !doc["metadata"].is_object()) return out;
+    for (const auto& [key, value] : doc["metadata"].items()) {
+        if (value.is_string()) out[key] = value.get<std::string>();
+        else if (value.is_number_unsigned()) out[key] = value.get<std::uint64_t>();
+        else if (value.is_number()) out[key] = value.get<double>();
+    }
+    return out;
+}
 
 [[nodiscard]] inline PlanFile read_plan_file(const std::string& path, const std::string& flag = "--plan") {
     json::Value doc;
@@ -56,8 +81,7 @@ struct PlanFile {
     PlanFile plan;
     const json::Value* metadata = doc.find("metadata");
     if (metadata == nullptr || !metadata->is_object()) refuse("has no \"metadata\" object (is it a plan's PREFIX.json?)");
-    for (const auto& [key, value] : std::get<json::Object>(metadata->data))
-        if (value.is_string()) plan.metadata[key] = std::get<std::string>(value.data);
+    plan.metadata = read_plan_metadata(path);
     const json::Value* controls = doc.find("controls");
     if (controls == nullptr || !controls->is_array())
         refuse("has no \"controls\" array: it was written before plans kept them; plan again with aobest-plan");

@@ -64,9 +64,9 @@ inline PageSummary write_plan_page(const std::string& path, const SceneRunner& r
         summary.fresh_successes_as_executed += replay.fresh.as_executed[i] == GraspOutcome::success ? 1U : 0U;
     }
     metadata.insert(metadata.end(), {{"replayed_on", runner.backend},
-                                     {"fresh_grasps", std::to_string(fresh)},
-                                     {"fresh_success_strict", std::to_string(summary.fresh_successes)},
-                                     {"fresh_success_as_executed", std::to_string(summary.fresh_successes_as_executed)}});
+                                     {"fresh_grasps", std::uint64_t{fresh}},
+                                     {"fresh_success_strict", std::uint64_t{summary.fresh_successes}},
+                                     {"fresh_success_as_executed", std::uint64_t{summary.fresh_successes_as_executed}}});
     const Json data = page_data(file, replay, metadata, rate_hz, "--html");
     summary.bytes = write_page(path, "--html", data, runner.scene + " on " + runner.backend);
     return summary;

@@ -86,7 +86,7 @@ int run(int argc, char** argv) {
         {"scene_file", path},
         {"backend", backend},
         {"planner", planner},
-        {"particles", std::to_string(options.planner == PlannerKind::est ? 1 : options.particles)}};
+        {"particles", options.planner == PlannerKind::est ? std::uint64_t{1} : std::uint64_t{options.particles}}};
     const TrajectoryOutput written =
         write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, record, metadata);
     std::printf("%s on %s, %s: cost %.4f, %.2f s of motion, first plan after %.2f s, rollout success %.1f %% strict, "

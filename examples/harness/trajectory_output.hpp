@@ -9,6 +9,8 @@
 
 #include <aobest/io/trajectory_export.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace aobest::bench {
@@ -33,14 +35,15 @@ inline void require_writable_prefix(const std::string& prefix) {
     for (const char* extension : {".csv", ".json"}) require_writable(prefix + extension, "--out");
 }
 
-/// `metadata` and what the record says of its plan: seed, cost, duration, rate, rollout success.
+/// `metadata` and what the record says of its plan: seed, cost, duration,
+/// rate, and the strict rollout success when the plan was evaluated.
 [[nodiscard]] inline TrajectoryMetadata plan_metadata(TrajectoryMetadata metadata, const QueryRecord& record,
                                                       double rate_hz) {
-    metadata.insert(metadata.end(), {{"seed", std::to_string(record.seed)},
-                                     {"cost", detail::describe(record.cost)},
-                                     {"duration_s", detail::describe(record.plan_duration_s)},
-                                     {"rate_hz", detail::describe(rate_hz)},
-                                     {"rollout_success", detail::describe(record.eval_success)}});
+    metadata.insert(metadata.end(), {{"seed", record.seed},
+                                     {"cost", record.cost},
+                                     {"duration_s", record.plan_duration_s},
+                                     {"rate_hz", rate_hz}});
+    if (!std::isnan(record.eval_success)) metadata.emplace_back("rollout_success", record.eval_success);
     return metadata;
 }
 

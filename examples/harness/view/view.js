@@ -173,7 +173,7 @@
     ['physics', 'planned on ' + m.backend + ', shown on ' + m.replayed_on],
     ['plan', (m.cost ? 'cost ' + Number(m.cost).toFixed(4) + ' J (spring work + time), ' : '') +
              (m.duration_s ? Number(m.duration_s).toFixed(2) + ' s' : '')],
-    ['success', m.rollout_success ? percent(m.rollout_success) + ' of its evaluation (strict)' : ''],
+    ['success', m.rollout_success !== undefined ? percent(m.rollout_success) + ' of its evaluation (strict)' : ''],
     ['fresh', data.fresh ? m.fresh_grasps + ' grasps: ' + m.fresh_success_strict + ' succeed strict, ' +
                            m.fresh_success_as_executed + ' as executed' : ''],
     ['bounds', leftBounds(data.planning, 'planning') + leftBounds(data.fresh, 'fresh grasps')]

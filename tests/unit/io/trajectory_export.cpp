@@ -3,8 +3,12 @@
 #include "support/analytic_fixtures.hpp"
 
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
+#include <cstdint>
+#include <limits>
 #include <sstream>
+#include <string>
 
 using namespace aobest;
 using namespace aobest::test;
@@ -84,4 +88,76 @@ TEST_CASE("the JSON export can carry the controls, bit for bit, so that a plan c
     std::ostringstream without;
     write_trajectory_json(without, samples, {{"scene", "toy-peg"}});
     CHECK(json::parse(without.str()).find("controls") == nullptr);
+}
+
+TEST_CASE("the JSON export escapes names as JSON does: a quote and a newline read back the same") {
+    const std::string name = "toy \"peg\"\n";
+    const auto samples = resample_set_points(SetPoint{}, some_controls(), 0.001, 200.0);
+    std::ostringstream js;
+    write_trajectory_json(js, samples, {{"scene", name}, {"scene_file", std::string("C:\\scenes\ttab.json")}},
+                          some_controls());
+    const nlohmann::json doc = nlohmann::json::parse(js.str());
+    CHECK(doc["metadata"]["scene"] == name);
+    CHECK(doc["metadata"]["scene_file"] == "C:\\scenes\ttab.json");
+    // The scene reader agrees.
+    CHECK(std::get<std::string>(json::parse(js.str()).find("metadata")->find("scene")->data) == name);
+}
+
+TEST_CASE("the JSON export writes numbers as JSON numbers: counts and seeds whole, the rest as doubles") {
+    const auto samples = resample_set_points(SetPoint{}, some_controls(), 0.001, 200.0);
+    const std::uint64_t seed = std::numeric_limits<std::uint64_t>::max();  // beyond a double's whole numbers
+    std::ostringstream js;
+    write_trajectory_json(js, samples, {{"scene", "toy-peg"}, {"particles", std::uint64_t{10}}, {"seed", seed},
+                                        {"cost", 0.15}});
+    const nlohmann::json doc = nlohmann::json::parse(js.str());
+    const nlohmann::json& meta = doc["metadata"];
+    CHECK(meta["particles"].is_number_unsigned());
+    CHECK(meta["particles"].get<std::uint64_t>() == 10);
+    CHECK(meta["seed"].get<std::uint64_t>() == seed);
+    CHECK(meta["cost"].is_number_float());
+    CHECK(meta["cost"].get<double>() == 0.15);
+    CHECK(meta["scene"].is_string());
+    for (const auto& row : doc["samples"])
+        for (const auto& x : row) CHECK(x.is_number());
+    // The members keep their order.
+    CHECK(js.str().find("\"scene\": \"toy-peg\",\n    \"particles\": 10,") != std::string::npos);
+}
+
+TEST_CASE("the exports refuse a NaN or an infinity, naming where it is, and write nothing") {
+    const auto controls = some_controls();
+    const auto samples = resample_set_points(SetPoint{}, controls, 0.001, 200.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::ostringstream js;
+    CHECK_THROWS_WITH_AS(write_trajectory_json(js, samples, {{"scene", "toy-peg"}, {"rollout_success", nan}}),
+                         doctest::Contains("metadata.rollout_success: value nan"), InvalidInput);
+    auto bad_samples = samples;
+    bad_samples[3].pose.position.y() = std::numeric_limits<double>::infinity();
+    CHECK_THROWS_WITH_AS(write_trajectory_json(js, bad_samples, {}), doctest::Contains("samples[3].y_m: value inf"),
+                         InvalidInput);
+    auto bad_controls = controls;
+    bad_controls[1].end_twist[4] = nan;
+    CHECK_THROWS_WITH_AS(write_trajectory_json(js, samples, {}, bad_controls),
+                         doctest::Contains("controls[1][4]: value nan"), InvalidInput);
+    std::ostringstream csv;
+    CHECK_THROWS_WITH_AS(write_trajectory_csv(csv, bad_samples, {}), doctest::Contains("samples[3].y_m"),
+                         InvalidInput);
+    CHECK(js.str().empty());
+    CHECK(csv.str().empty());
+}
+
+TEST_CASE("the CSV keeps each metadata entry on its line: a newline in a name is escaped, a comma harmless") {
+    const auto samples = resample_set_points(SetPoint{}, some_controls(), 0.001, 200.0);
+    std::ostringstream csv;
+    write_trajectory_csv(csv, samples, {{"scene", "toy \"peg\",\nx_m,y_m"}, {"particles", std::uint64_t{10}}});
+    const std::string text = csv.str();
+    CHECK(text.rfind("# scene: toy \"peg\",\\nx_m,y_m\n# particles: 10\n" + std::string(trajectory_columns) + "\n",
+                     0) == 0);
+    CHECK(std::count(text.begin(), text.end(), '\n') == static_cast<long>(2 + 1 + samples.size()));
+}
+
+TEST_CASE("the JSON export refuses a name that is not UTF-8, naming the field") {
+    std::ostringstream js;
+    CHECK_THROWS_WITH_AS(write_trajectory_json(js, {}, {{"scene_file", std::string("pl\xff.json")}}),
+                         doctest::Contains("metadata.scene_file"), InvalidInput);
+    CHECK(js.str().empty());
 }
