@@ -17,6 +17,7 @@
 #include "terminal_progress.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -168,7 +169,11 @@ int run(int argc, char** argv) {
         for (const auto& e : scene_registry()) std::cout << e.scene << " (backend " << e.backend << ")\n";
         return 0;
     }
-    if (!json_path.empty()) require_writable(json_path, "--json");
+    if (!json_path.empty()) {
+        const std::string scene_path = !scene_file.empty() ? scene_file : shipped_scene(scene);
+        const InputFiles inputs = std::filesystem::exists(scene_path) ? scene_file_inputs(scene_path) : InputFiles{};
+        require_writable(json_path, "--json", inputs);
+    }
     levers.check();
     levers.apply_to(options);
     if (options.held_out_adopt > 0 && options.planner == PlannerKind::est)

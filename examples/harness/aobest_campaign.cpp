@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -406,7 +407,18 @@ int run(int argc, char** argv, const Cluster& cluster) {
     if (out.empty()) out = which + ".json";
     if (app.count("--scenes") > 0 && which != "table1")
         throw UsageError("--scenes: chooses Table I's lines; campaign " + which + " has its own");
-    if (cluster.root()) require_writable(out, "--out");
+    // A campaign reads the shipped scenes: neither its results nor its
+    // journal may replace one.
+    InputFiles shipped;
+    for (const SceneEntry& entry : scene_registry()) {
+        const std::string path = shipped_scene(entry.scene);
+        if (!std::filesystem::exists(path)) continue;  // the built-in toy-peg
+        for (InputFile& input : scene_file_inputs(path)) shipped.push_back(std::move(input));
+    }
+    const std::string journal_path =
+        out + (cluster.size() == 1 ? "" : ".rank" + std::to_string(cluster.rank())) + ".journal";
+    require_not_an_input(journal_path, "--out", shipped);
+    if (cluster.root()) require_writable(out, "--out", shipped);
     CampaignSpec campaign;
     if (which == "fig4" || which == "fig5") {
         campaign = convergence_campaign(scale);
@@ -443,8 +455,7 @@ int run(int argc, char** argv, const Cluster& cluster) {
                 throw UsageError("--eval-backend: no scene '" + group.scene + "' on backend '" + e.backend + "'");
     }
 
-    Journal journal(out + (cluster.size() == 1 ? "" : ".rank" + std::to_string(cluster.rank())) + ".journal",
-                    describe(campaign, cluster.size()), resume);
+    Journal journal(journal_path, describe(campaign, cluster.size()), resume);
     if (journal.resumed() > 0)
         std::fprintf(stderr, "[rank %zu] resuming %zu finished task(s) from %s\n", cluster.rank(), journal.resumed(),
                      journal.path().c_str());

@@ -66,11 +66,13 @@ int run(int argc, char** argv) {
         const bool json_suffix = plan_path.size() > 5 && plan_path.ends_with(".json");
         html = (json_suffix ? plan_path.substr(0, plan_path.size() - 5) : plan_path) + ".html";
     }
-    require_writable_page(html);
     if (scene_path.empty()) scene_path = plan.meta("scene_file");
     if (scene_path.empty()) scene_path = shipped_scene(plan.meta("scene"));
     if (backend.empty()) backend = plan.meta("backend");
     const SceneFile file = load_scene_file(scene_path);
+    InputFiles inputs = scene_inputs(file);
+    inputs.push_back({"the --plan file", plan_path});
+    require_writable_page(html, inputs);
     const auto runner = scene_file_runner(scene_path, backend, on_threads(threads));
     if (!runner) throw UsageError("--backend: value '" + backend + "' is not a backend of this build");
 

@@ -18,6 +18,7 @@
 #include "trajectory_output.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 namespace {
@@ -71,10 +72,13 @@ int run(int argc, char** argv) {
     add_page_flags(app, html, fresh, "PREFIX.html, when three.js is there");
     if (!app.read(argc, argv)) return 0;
     if (prefix.empty()) prefix = scene + "-demo";
-    require_writable_prefix(prefix);
+    // The built-in toy-peg reads no file; the shipped scenes do.
+    const std::string scene_path = shipped_scene(scene);
+    const InputFiles inputs = std::filesystem::exists(scene_path) ? scene_file_inputs(scene_path) : InputFiles{};
+    require_writable_prefix(prefix, inputs);
     // The page by default only where it can be written; asked for, it must be.
     if (html.empty() && pages_available()) html = prefix + ".html";
-    if (!html.empty()) require_writable_page(html);
+    if (!html.empty()) require_writable_page(html, inputs);
 
     const auto runner = find_scene(scene, backend, on_threads(threads));
     if (!runner) throw UsageError("--scene/--backend: '" + scene + "' on '" + backend + "' is not in this build");

@@ -26,10 +26,10 @@ inline void add_page_flags(CLI::App& app, std::string& html, std::size_t& fresh,
         ->capture_default_str();
 }
 
-/// Refuses, before planning, a page that could not be written.
-inline void require_writable_page(const std::string& html) {
+/// Refuses, before planning, a page that could not be written or is one of `inputs`.
+inline void require_writable_page(const std::string& html, const InputFiles& inputs) {
     require_pages_available("--html");
-    require_writable(html, "--html");
+    require_writable(html, "--html", inputs);
 }
 
 /// The plan whose page is written: its controls and how its planning

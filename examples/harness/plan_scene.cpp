@@ -65,8 +65,9 @@ int run(int argc, char** argv) {
     options.particles = file.particles;
     options.time_s = time_s > 0.0 ? time_s : file.time_budget_s;
     if (prefix.empty()) prefix = runner->scene + "-plan";
-    require_writable_prefix(prefix);
-    if (!html.empty()) require_writable_page(html);
+    const InputFiles inputs = scene_inputs(file);
+    require_writable_prefix(prefix, inputs);
+    if (!html.empty()) require_writable_page(html, inputs);
 
     const TerminalProgress progress;
     stop_on_interrupt();

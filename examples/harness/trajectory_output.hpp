@@ -26,13 +26,15 @@ inline void add_trajectory_flags(CLI::App& app, double& rate_hz, std::string& pr
         ->type_name("HZ")
         ->check(positive_number())
         ->capture_default_str();
-    app.add_option("--out", prefix, "write PREFIX.csv and PREFIX.json (default: " + default_prefix + ")")
+    app.add_option("--out", prefix,
+                   "write PREFIX.csv and PREFIX.json, never over an input (default: " + default_prefix + ")")
         ->type_name("PREFIX");
 }
 
-/// Refuses, before planning, a PREFIX whose .csv or .json could not be written.
-inline void require_writable_prefix(const std::string& prefix) {
-    for (const char* extension : {".csv", ".json"}) require_writable(prefix + extension, "--out");
+/// Refuses, before planning, a PREFIX whose .csv or .json could not be
+/// written or is one of `inputs`.
+inline void require_writable_prefix(const std::string& prefix, const InputFiles& inputs) {
+    for (const char* extension : {".csv", ".json"}) require_writable(prefix + extension, "--out", inputs);
 }
 
 /// `metadata` and what the record says of its plan: seed, cost, duration,

@@ -4,9 +4,9 @@
 A case is a tool, a scene made from a shipped one by a few edits, and the
 words its refusal must contain. The case passes when the tool exits with
 status 2 (a refusal, not a signal), within the hang guard, before any
-planning (the commands ask for 30 s of it), having written nothing, and its
-standard error holds every word; a refusal of a scene file must also give
-the file and a line.
+planning (the commands ask for 30 s of it), having written nothing and
+changed no file it was given, and its standard error holds every word; a
+refusal of a scene file must also give the file and a line.
 
     run_case.py CASES NAME --bin DIR --scenes DIR --files DIR --work DIR
 """
@@ -21,7 +21,8 @@ import subprocess
 import sys
 import time
 
-TOOLS = {"plan": "aobest-plan", "bench": "aobest-bench", "campaign": "aobest-campaign", "view": "aobest-view"}
+TOOLS = {"plan": "aobest-plan", "bench": "aobest-bench", "campaign": "aobest-campaign", "view": "aobest-view",
+         "demo": "aobest-demo"}
 DEFAULT_COMMAND = "plan {scene} --time 30 --out {out}"
 HANG_GUARD_S = 10.0
 
@@ -68,11 +69,18 @@ def with_fixtures(value, files):
 
 
 def make_scene(edits, scenes, files, target):
-    """Writes the case's scene file to `target`; returns False when the case has none."""
+    """Writes the case's scene file to `target` and copies its fixtures beside
+    it; returns whether the scene was edited (its refusal must then give a line)."""
     base, document, raw = "peg-3d", None, None
     operations = [e.strip() for e in edits.split(" && ") if e.strip()]
+    for op in operations:
+        if op.startswith("copy "):
+            source = os.path.join(files, op[5:].strip())
+            shutil.copyfile(source, os.path.join(os.path.dirname(target), os.path.basename(source)))
+    operations = [op for op in operations if not op.startswith("copy ")]
     if not operations:
         return False
+    edited = operations != ["unchanged"]
     for op in operations:
         if op.startswith("base "):
             base = op[5:].strip()
@@ -84,7 +92,7 @@ def make_scene(edits, scenes, files, target):
         for mesh in document.get(owner, {}).get("meshes", []):
             mesh["path"] = os.path.join(scenes, mesh["path"])
     for op in operations:
-        if op.startswith("base "):
+        if op.startswith("base ") or op == "unchanged":
             continue
         if op.startswith("raw "):
             with open(os.path.join(files, op[4:].strip()), "rb") as f:
@@ -105,10 +113,21 @@ def make_scene(edits, scenes, files, target):
                 parent = parent.setdefault(k, {}) if isinstance(parent, dict) else parent[k]
             parent[keys[-1]] = with_fixtures(json.loads(value), files)
         else:
-            sys.exit(f"unknown edit '{op}' (base NAME, raw FILE, nested DEPTH, delete PATH, PATH = JSON)")
+            sys.exit(f"unknown edit '{op}' (base NAME, raw FILE, nested DEPTH, delete PATH, PATH = JSON, "
+                     f"unchanged, copy FILE)")
     with open(target, "wb") as f:
         f.write(raw if raw is not None else json.dumps(document, indent=2).encode("utf-8"))
-    return True
+    return edited
+
+
+def contents(paths):
+    """The bytes of each regular file among `paths`."""
+    out = {}
+    for path in paths:
+        if os.path.isfile(path):
+            with open(path, "rb") as f:
+                out[path] = f.read()
+    return out
 
 
 def main():
@@ -135,6 +154,10 @@ def main():
     places = {"scene": scene, "out": os.path.join(work, "out"), "fifo": fifo, "dir": work,
               "files": args.files, "scenes": args.scenes}
     argv = [a.format(**places) for a in shlex.split(command)]
+    # The files in the case's directory and those the command names (a
+    # shipped scene): a refusal leaves each byte for byte as it was.
+    given = [os.path.join(work, name) for name in os.listdir(work)] + [os.path.join(work, a) for a in argv[1:]]
+    before_bytes = contents(given)
     tool = TOOLS.get(argv[0])
     if tool is None:
         sys.exit(f"unknown tool '{argv[0]}' (one of {', '.join(TOOLS)})")
@@ -165,6 +188,9 @@ def main():
     written = sorted(set(os.listdir(work)) - before)
     if written:
         failures.append(f"it wrote {', '.join(written)}")
+    for path, data in before_bytes.items():
+        if contents([path]).get(path) != data:
+            failures.append(f"it changed {path}")
     for failure in failures:
         print("FAIL:", failure)
     return 1 if failures else 0
