@@ -122,7 +122,8 @@ inline const std::vector<std::string>& column_names() {
 }
 
 // Refuses, before anything is written, what JSON cannot hold: a non-finite
-// number, or a string that is not UTF-8.
+// number, a string that is not UTF-8, or a metadata key given twice (which
+// JSON leaves open and the scene reader refuses).
 inline void require_exportable(const std::vector<TrajectorySample>& samples, const TrajectoryMetadata& metadata,
                                const std::vector<SetPointRamp>& controls) {
     for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -142,8 +143,12 @@ inline void require_exportable(const std::vector<TrajectorySample>& samples, con
             i += n;
         }
     };
-    for (const auto& [key, value] : metadata) {
+    for (std::size_t i = 0; i < metadata.size(); ++i) {
+        const auto& [key, value] = metadata[i];
         require_utf8("metadata key", key);
+        for (std::size_t j = 0; j < i; ++j)
+            if (metadata[j].first == key)
+                throw InvalidInput("metadata." + key, "is given twice; a JSON object holds each member once");
         const std::string field = "metadata." + key;
         if (const auto* text = std::get_if<std::string>(&value)) require_utf8(field, *text);
         if (const auto* x = std::get_if<double>(&value)) require_finite(field, *x);

@@ -155,9 +155,11 @@ TEST_CASE("the CSV keeps each metadata entry on its line: a newline in a name is
     CHECK(std::count(text.begin(), text.end(), '\n') == static_cast<long>(2 + 1 + samples.size()));
 }
 
-TEST_CASE("the JSON export refuses a name that is not UTF-8, naming the field") {
+TEST_CASE("the JSON export refuses a name that is not UTF-8, or a key given twice, naming the field") {
     std::ostringstream js;
     CHECK_THROWS_WITH_AS(write_trajectory_json(js, {}, {{"scene_file", std::string("pl\xff.json")}}),
                          doctest::Contains("metadata.scene_file"), InvalidInput);
+    CHECK_THROWS_WITH_AS(write_trajectory_json(js, {}, {{"seed", std::uint64_t{1}}, {"seed", std::uint64_t{2}}}),
+                         doctest::Contains("metadata.seed: is given twice"), InvalidInput);
     CHECK(js.str().empty());
 }
