@@ -241,8 +241,8 @@ int run(int argc, char** argv) {
     for (const auto& r : records)
         left_bounds += !r.eval_rollouts.empty() && r.eval_rollouts.front().out_of_bounds_segment ? 1U : 0U;
     if (left_bounds > 0)
-        std::printf("  left the set-point bounds %zu of %zu plans: their rollouts stopped there and failed\n", left_bounds,
-                    solved);
+        std::printf("  left the set-point bounds %zu of %zu plans: their rollouts stopped there and failed\n",
+                    left_bounds, solved);
     if (options.held_out > 0) {
         std::size_t passed = 0;
         for (const auto& r : records) passed += r.held_out_passed ? 1U : 0U;

@@ -116,20 +116,21 @@ CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const st
             // Nothing moved: the trace ends at the segment's first step, the
             // belief as the dynamics evaluates it there.
             trace.left_bounds_segment = s;
-            take_step(step, [&](std::size_t i) {
+            const auto at_start = [&](std::size_t i) {
                 const Particle& p = belief.particles[i];
                 if (!p.alive) return StepTrace{p.pose, Wrench::Zero(), 0.0, false};
                 const ImpedanceEvaluation e = dynamics.impedance().evaluate(p, belief.grasp_error(i), belief.set_point);
-                return StepTrace{p.pose, e.sample.wrench, dynamics.cost().particle_rate(e.sample), p.alive};
-            }, /*always=*/true);
+                return StepTrace{p.pose, e.sample.wrench, dynamics.cost().particle_rate(e.sample), true};
+            };
+            take_step(step, at_start, /*always=*/true);
             break;
         }
         const std::size_t steps = dynamics.steps_of(controls[s].duration_s);
         const bool last_segment = s + 1 == controls.size();
         // A segment's end knot is the next one's first step.
         for (std::size_t k = 0; k < steps || (last_segment && k == steps); ++k) {
-            const double rate = take_step(step + k, [&](std::size_t i) { return workspace.trace()[i * (steps + 1) + k]; },
-                                          /*always=*/false);
+            const auto traced = [&](std::size_t i) { return workspace.trace()[i * (steps + 1) + k]; };
+            const double rate = take_step(step + k, traced, /*always=*/false);
             if (k < steps) work += dt * rate;
         }
         step += steps;
