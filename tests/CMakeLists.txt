@@ -53,6 +53,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/planners/best.cpp
     unit/planners/best_rules.cpp
     unit/planners/ao_x.cpp
+    unit/planners/replay.cpp
     unit/planners/held_out_ao_x.cpp
     unit/planners/held_out_check.cpp
     unit/planners/budget.cpp
@@ -61,9 +62,8 @@ aobest_add_test_executable(aobest-unit-tests
     unit/io/trajectory_export.cpp
     unit/io/scene_file.cpp
     unit/io/scene_fields.cpp)
-# nlohmann's parser is the reference the scene reader is tested against.
-find_package(nlohmann_json 3.10 CONFIG REQUIRED)
-target_link_libraries(aobest-unit-tests PRIVATE nlohmann_json::nlohmann_json)
+# nlohmann's parser (which aobest::core brings) is the reference the scene
+# reader is tested against.
 target_compile_definitions(aobest-unit-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
     AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 
@@ -219,6 +219,7 @@ if(Boost_FOUND)
         harness/held_out_adoption.cpp)
     target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
     target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/harness")
+    target_compile_definitions(aobest-bench-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
 if(TARGET aobest-campaign)
     add_subdirectory(campaign)

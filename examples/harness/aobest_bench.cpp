@@ -17,6 +17,7 @@
 #include "terminal_progress.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -169,7 +170,11 @@ int run(int argc, char** argv) {
         for (const auto& e : scene_registry()) std::cout << e.scene << " (backend " << e.backend << ")\n";
         return 0;
     }
-    if (!json_path.empty()) require_writable(json_path, "--json");
+    if (!json_path.empty()) {
+        const std::string scene_path = !scene_file.empty() ? scene_file : shipped_scene(scene);
+        const InputFiles inputs = std::filesystem::exists(scene_path) ? scene_file_inputs(scene_path) : InputFiles{};
+        require_writable(json_path, "--json", inputs);
+    }
     levers.check();
     levers.apply_to(options);
     if (options.held_out_adopt > 0 && options.planner == PlannerKind::est)
@@ -231,6 +236,14 @@ int run(int argc, char** argv) {
                 summary.mean_eval_success_all);
     std::printf("                           %.3f as executed (unsolved queries as 0: %.3f)\n",
                 summary.mean_eval_success_as_executed, summary.mean_eval_success_as_executed_all);
+    // Rolled out on another engine or scene (--eval-backend, --set), a plan
+    // may leave the set-point bounds: its rollouts stop there and fail.
+    std::size_t left_bounds = 0;
+    for (const auto& r : records)
+        left_bounds += !r.eval_rollouts.empty() && r.eval_rollouts.front().out_of_bounds_segment ? 1U : 0U;
+    if (left_bounds > 0)
+        std::printf("  left the set-point bounds %zu of %zu plans: their rollouts stopped there and failed\n",
+                    left_bounds, solved);
     if (options.held_out > 0) {
         std::size_t passed = 0;
         for (const auto& r : records) passed += r.held_out_passed ? 1U : 0U;

@@ -20,6 +20,7 @@
 #include "trajectory_output.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 namespace {
@@ -94,10 +95,13 @@ int run(int argc, char** argv) {
     const std::string robust_label = preset ? "preset (N = " + std::to_string(robust_line.particles) + ")"
                                             : std::string("AO-B-EST (N = 10)");
     if (prefix.empty()) prefix = scene + "-demo";
-    require_writable_prefix(prefix);
+    // The built-in toy-peg reads no file; the shipped scenes do.
+    const std::string scene_path = shipped_scene(scene);
+    const InputFiles inputs = std::filesystem::exists(scene_path) ? scene_file_inputs(scene_path) : InputFiles{};
+    require_writable_prefix(prefix, inputs);
     // The page by default only where it can be written; asked for, it must be.
     if (html.empty() && pages_available()) html = prefix + ".html";
-    if (!html.empty()) require_writable_page(html);
+    if (!html.empty()) require_writable_page(html, inputs);
 
     const auto runner = find_scene(scene, backend, on_threads(threads));
     if (!runner) throw UsageError("--scene/--backend: '" + scene + "' on '" + backend + "' is not in this build");
@@ -142,7 +146,7 @@ int run(int argc, char** argv) {
     const TrajectoryMetadata metadata{{"scene", scene},
                                       {"backend", backend},
                                       {"planner", std::string(to_string(robust_line.planner))},
-                                      {"particles", std::to_string(robust_line.particles)}};
+                                      {"particles", std::uint64_t{robust_line.particles}}};
     const TrajectoryOutput written =
         write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, *best_plan, metadata);
     std::printf("\nwrote %s.csv and %s.json: the %s plan of seed %llu (%.1f %% rollout success strict, %.1f %% "

@@ -25,6 +25,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace aobest::bench {
@@ -163,13 +164,15 @@ inline void require_inlinable(const std::string& script, const std::string& path
     Json removed = Json::array();
     for (const auto& r : cloud.removed_at) removed.push_back(r ? Json(*r) : Json(nullptr));
     return {{"count", cloud.removed_at.size()}, {"poses", std::move(poses)}, {"removed_at", std::move(removed)},
-            {"mean_force_N", rounded(cloud.mean_force_N, 1e-3)}, {"spring_work_J", rounded(cloud.spring_work_J, 1e-7)}};
+            {"mean_force_N", rounded(cloud.mean_force_N, 1e-3)}, {"spring_work_J", rounded(cloud.spring_work_J, 1e-7)},
+            {"left_bounds_segment", cloud.left_bounds_segment ? Json(*cloud.left_bounds_segment) : Json(nullptr)}};
 }
 
 [[nodiscard]] inline const char* outcome_name(GraspOutcome o) {
     switch (o) {
         case GraspOutcome::success: return "success";
         case GraspOutcome::over_limit: return "over-limit";
+        case GraspOutcome::out_of_bounds: return "out-of-bounds";
         case GraspOutcome::outside_goal: break;
     }
     return "outside-goal";
@@ -181,7 +184,7 @@ inline void require_inlinable(const std::string& script, const std::string& path
 [[nodiscard]] inline Json page_data(const SceneFile& file, const PlanReplay& replay, const TrajectoryMetadata& metadata,
                                     double rate_hz, const std::string& flag) {
     Json meta = Json::object();
-    for (const auto& [key, value] : metadata) meta[key] = value;
+    for (const auto& [key, value] : metadata) meta[key] = std::visit([](const auto& v) { return Json(v); }, value);
     Json set_points = Json::array();
     for (const TrajectorySample& s : replay.set_points) set_points.push_back(view_detail::pose_ints(s.pose));
     const GoalBallParams& goal = file.task.goal;

@@ -75,8 +75,9 @@ int run(int argc, char** argv) {
     }
     if (time_s > 0.0) options.time_s = time_s;
     if (prefix.empty()) prefix = runner->scene + "-plan";
-    require_writable_prefix(prefix);
-    if (!html.empty()) require_writable_page(html);
+    const InputFiles inputs = scene_inputs(file);
+    require_writable_prefix(prefix, inputs);
+    if (!html.empty()) require_writable_page(html, inputs);
 
     const TerminalProgress progress;
     stop_on_interrupt();
@@ -96,7 +97,7 @@ int run(int argc, char** argv) {
         {"scene_file", path},
         {"backend", backend},
         {"planner", planner},
-        {"particles", std::to_string(options.planner == PlannerKind::est ? 1 : options.particles)}};
+        {"particles", options.planner == PlannerKind::est ? std::uint64_t{1} : std::uint64_t{options.particles}}};
     const TrajectoryOutput written =
         write_plan_trajectory(prefix, file.task.start, file.time_step_s, rate, record, metadata);
     std::printf("%s on %s, %s: cost %.4f, %.2f s of motion, first plan after %.2f s, rollout success %.1f %% strict, "

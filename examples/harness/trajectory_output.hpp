@@ -9,6 +9,8 @@
 
 #include <aobest/io/trajectory_export.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace aobest::bench {
@@ -24,23 +26,26 @@ inline void add_trajectory_flags(CLI::App& app, double& rate_hz, std::string& pr
         ->type_name("HZ")
         ->check(positive_number())
         ->capture_default_str();
-    app.add_option("--out", prefix, "write PREFIX.csv and PREFIX.json (default: " + default_prefix + ")")
+    app.add_option("--out", prefix,
+                   "write PREFIX.csv and PREFIX.json, never over an input (default: " + default_prefix + ")")
         ->type_name("PREFIX");
 }
 
-/// Refuses, before planning, a PREFIX whose .csv or .json could not be written.
-inline void require_writable_prefix(const std::string& prefix) {
-    for (const char* extension : {".csv", ".json"}) require_writable(prefix + extension, "--out");
+/// Refuses, before planning, a PREFIX whose .csv or .json could not be
+/// written or is one of `inputs`.
+inline void require_writable_prefix(const std::string& prefix, const InputFiles& inputs) {
+    for (const char* extension : {".csv", ".json"}) require_writable(prefix + extension, "--out", inputs);
 }
 
-/// `metadata` and what the record says of its plan: seed, cost, duration, rate, rollout success.
+/// `metadata` and what the record says of its plan: seed, cost, duration,
+/// rate, and the strict rollout success when the plan was evaluated.
 [[nodiscard]] inline TrajectoryMetadata plan_metadata(TrajectoryMetadata metadata, const QueryRecord& record,
                                                       double rate_hz) {
-    metadata.insert(metadata.end(), {{"seed", std::to_string(record.seed)},
-                                     {"cost", detail::describe(record.cost)},
-                                     {"duration_s", detail::describe(record.plan_duration_s)},
-                                     {"rate_hz", detail::describe(rate_hz)},
-                                     {"rollout_success", detail::describe(record.eval_success)}});
+    metadata.insert(metadata.end(), {{"seed", record.seed},
+                                     {"cost", record.cost},
+                                     {"duration_s", record.plan_duration_s},
+                                     {"rate_hz", rate_hz}});
+    if (!std::isnan(record.eval_success)) metadata.emplace_back("rollout_success", record.eval_success);
     return metadata;
 }
 
