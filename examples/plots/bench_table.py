@@ -5,7 +5,7 @@ it and the median rate of expansions per second up to it (over the solved
 queries), and the mean Monte-Carlo success of the plans, strict and, where
 the file has it, as executed.
 
-    examples/plots/bench_table.py before/peg-3d.json after/peg-3d.json ...
+    examples/plots/bench_table.py docs/results/planner-power/mean-pose-cells/peg-3d.json docs/results/planner-power/spread-cells/peg-3d.json ...
 """
 import json
 import statistics
