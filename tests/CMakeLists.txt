@@ -82,14 +82,16 @@ if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
         backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp backends/bullet/scene_fields.cpp)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
-    target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+    target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
+        AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 endif()
 
 if(TARGET aobest::simbody)
     aobest_add_test_executable(aobest-simbody-tests backends/simbody/cxx20_headers.cpp
         backends/simbody/conformance.cpp backends/simbody/peg.cpp backends/simbody/scene_fields.cpp)
     target_link_libraries(aobest-simbody-tests PRIVATE aobest::simbody)
-    target_compile_definitions(aobest-simbody-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+    target_compile_definitions(aobest-simbody-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
+        AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 endif()
 aobest_add_expect_test(simbody.compat_header_refuses_unknown_simbody EXIT nonzero
     MATCH "does not hold Simbody 3.7's index-type macro"

@@ -22,9 +22,13 @@
 // the file. An accepted scene must pass the checks the library makes later
 // (validate() of its parts, the box and pose checks, the cell map, the driven
 // body's impedance), build its planning scene and planning margins, and either
-// become an analytic scene or be refused by that backend with InvalidInput.
+// become an analytic scene or be refused by that backend with InvalidInput;
+// each backend's section, `contact.<backend>`, is read by that backend's own
+// reader (backends/*/settings.hpp), which refuses with the member and the file.
 
 #include "aobest/backends/analytic/from_scene_file.hpp"
+#include "aobest/backends/bullet/settings.hpp"
+#include "aobest/backends/simbody/settings.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
 #include "aobest/io/json.hpp"
@@ -545,6 +549,10 @@ inline Outcome check_scene(std::string_view text) {
     } catch (const InvalidInput& e) {
         expect(!std::string(e.what()).empty(), "the analytic backend refuses without a message");
     }
+    // Each backend's own section, by that backend's reader: refused with the
+    // member and the file, or accepted and then within its documented bounds.
+    detail::expect_settings_read("bullet", [&] { return bullet::read_settings(scene); });
+    detail::expect_settings_read("simbody", [&] { return simbody::read_settings(scene); });
     return {true, {}};
 }
 

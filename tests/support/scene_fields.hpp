@@ -92,6 +92,19 @@ inline std::set<std::string> documented_fields(const std::string& doc_path) {
     return fields;
 }
 
+/// A member of a backend's own section, `contact.<backend>.<member>`.
+inline bool is_backend_setting(const std::string& field) {
+    return field.rfind("contact.", 0) == 0 && field.find('.', std::string("contact.").size()) != std::string::npos;
+}
+
+/// The documented members of the section `contact.<backend>`.
+inline std::set<std::string> documented_settings(const std::string& doc_path, const std::string& backend) {
+    std::set<std::string> out;
+    for (const std::string& field : documented_fields(doc_path))
+        if (field.rfind("contact." + backend + ".", 0) == 0) out.insert(field);
+    return out;
+}
+
 template <class Model>
 std::set<std::string> members_of(const std::vector<FieldRow<Model>>& rows) {
     std::set<std::string> out;

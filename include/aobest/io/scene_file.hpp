@@ -29,19 +29,15 @@
 
 namespace aobest {
 
-/// Contact settings shared by the backends; each uses what applies to it.
+/// Contact settings. Friction is every backend's; what only one backend
+/// uses is that backend's own section of the file, `contact.<backend>`, kept
+/// here as written and read by the backend (e.g. backends/bullet/settings.hpp
+/// with `read_contact_section`), so that a new engine needs no change here.
 struct ContactSettings {
-    double friction = 0.3;        ///< Coulomb μ between part and environment, >= 0
-    double margin_m = 1e-4;       ///< collision margin (Bullet), > 0
-    int solver_iterations = 10;   ///< constraint solver iterations (Bullet), >= 1
-    double part_facet_m = 0.005;        ///< mesh density of the part's boxes (Simbody), > 0
-    double environment_facet_m = 0.01;  ///< mesh density of the environment's boxes (Simbody), > 0
-    /// Simbody's compliant contact (backends/simbody/simbody_engine.hpp,
-    /// `ContactParams`); unset: that backend's defaults.
-    std::optional<double> elastic_modulus_Pa;    ///< elastic-foundation modulus E, > 0
-    std::optional<double> layer_thickness_m;     ///< elastic layer on each surface, > 0
-    std::optional<double> dissipation_s_per_m;   ///< Hunt-Crossley dissipation, >= 0
-    std::optional<double> transition_speed_mps;  ///< slip speed below which friction is viscous, > 0
+    double friction = 0.3;  ///< Coulomb μ between part and environment, >= 0
+    /// Each object member of `contact` but the generic ones, by its name, as
+    /// written (its values keep their lines for the backend's errors).
+    std::map<std::string, json::Value> sections;
 };
 
 /// A mesh file placed in the part's or the environment's frame; its pieces
@@ -178,6 +174,14 @@ public:
         }
     }
 
+    /// A whole number left unset when the key is absent.
+    void count(const std::string& key, std::optional<std::size_t>& out, std::size_t max = 1'000'000'000'000) {
+        if (value_.find(key) == nullptr) return;
+        std::size_t value = 0;
+        count(key, value, max);
+        out = value;
+    }
+
     void vector3(const std::string& key, Vector3& out) {
         if (const json::Value* v = get(key)) {
             const auto* a = std::get_if<json::Array>(&v->data);
@@ -216,6 +220,13 @@ public:
     }
 
     [[nodiscard]] std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+    /// The object's member names, in the file's order.
+    [[nodiscard]] std::vector<std::string> keys() const {
+        std::vector<std::string> names;
+        for (const auto& [key, v] : std::get<json::Object>(value_.data)) names.push_back(key);
+        return names;
+    }
 
     void finish() const {
         for (const auto& [key, v] : std::get<json::Object>(value_.data))
@@ -282,7 +293,50 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
     return meshes;
 }
 
+// Records the line of `value` and of everything in it under their dotted
+// paths, so that `SceneFile::located` places an error found later in a
+// section read by a backend.
+inline void record_lines(const json::Value& value, const std::string& path, std::map<std::string, std::size_t>& lines) {
+    lines[path] = value.line;
+    if (const auto* object = std::get_if<json::Object>(&value.data))
+        for (const auto& [key, v] : *object) record_lines(v, path + "." + key, lines);
+    if (const auto* array = std::get_if<json::Array>(&value.data))
+        for (std::size_t i = 0; i < array->size(); ++i)
+            record_lines((*array)[i], path + "[" + std::to_string(i) + "]", lines);
+}
+
+// The members `contact` held before each backend had its own section, and
+// where they are now: an old file is refused with the new name instead of
+// being planned with a setting silently dropped.
+inline const std::map<std::string, std::string>& moved_contact_members() {
+    static const std::map<std::string, std::string> moved{
+        {"margin_m", "contact.bullet.margin_m"},
+        {"solver_iterations", "contact.bullet.solver_iterations"},
+        {"part_facet_m", "contact.simbody.part_facet_m"},
+        {"environment_facet_m", "contact.simbody.environment_facet_m"},
+        {"elastic_modulus_Pa", "contact.simbody.elastic_modulus_Pa"},
+        {"layer_thickness_m", "contact.simbody.layer_thickness_m"},
+        {"dissipation_s_per_m", "contact.simbody.dissipation_s_per_m"},
+        {"transition_speed_mps", "contact.simbody.transition_speed_mps"}};
+    return moved;
+}
+
 }  // namespace detail
+
+/// Reads a backend's own section `contact.<backend>` of `file`: `read` is
+/// given an ObjectReader over it (over an empty object when the file has
+/// none) and takes its members; a member it did not take is refused, naming
+/// it, as everywhere in the file. For a backend's settings reader.
+template <class Read>
+void read_contact_section(const SceneFile& file, const std::string& backend, Read&& read) {
+    static const json::Value none{json::Object{}, 0};
+    const auto section = file.contact.sections.find(backend);
+    std::map<std::string, std::size_t> lines;  // the file's were recorded when it was read
+    detail::ObjectReader reader(section != file.contact.sections.end() ? section->second : none, "contact." + backend,
+                                lines, file.source);
+    read(reader);
+    reader.finish();
+}
 
 /// Magnitudes of a robot cell. A scene value beyond them is a typo or a slip
 /// of units (millimetres written as metres), refused by its field before an
@@ -307,8 +361,6 @@ inline constexpr double max_torque_Nm = 1e4;
 inline constexpr double max_friction = 10.0;
 inline constexpr double max_contact_stiffness_N_per_m = 1e9;  ///< contact_spread
 inline constexpr double max_contact_damping_Ns_per_m = 1e7;
-inline constexpr double max_elastic_modulus_Pa = 1.2e12;  ///< diamond's
-inline constexpr double max_dissipation_s_per_m = 1e4;
 inline constexpr double max_time_rate_W = 1e6;
 inline constexpr double max_cost_cells = 1e6;
 inline constexpr double max_rotation_sigma_rad = 3.15;  ///< pi, rounded up
@@ -316,7 +368,6 @@ inline constexpr double max_noise_scale = 100.0;
 /// B-EST's N: a tree node holds 128 bytes per particle, so 1000 particles
 /// make a minute's tree of ~10^4 nodes take ~1.3 GB.
 inline constexpr std::size_t max_particles = 1000;
-inline constexpr std::size_t max_solver_iterations = 10000;
 inline constexpr std::size_t max_guide_nodes = 1'000'000;
 }  // namespace scene_limits
 
@@ -378,9 +429,6 @@ inline void require_plausible(const SceneFile& scene) {
         {"limits.max_force_N", task.assembly.limits.max_force_N, lim::max_force_N},
         {"limits.max_torque_Nm", task.assembly.limits.max_torque_Nm, lim::max_torque_Nm},
         {"contact.friction", scene.contact.friction, lim::max_friction},
-        {"contact.margin_m", scene.contact.margin_m, lim::max_length_m},
-        {"contact.part_facet_m", scene.contact.part_facet_m, lim::max_length_m},
-        {"contact.environment_facet_m", scene.contact.environment_facet_m, lim::max_length_m},
         {"sampler.max_linear_speed_mps", task.sampler.max_linear_speed_mps, lim::max_speed_mps},
         {"sampler.max_angular_speed_radps", task.sampler.max_angular_speed_radps, lim::max_angular_speed_radps},
         {"sampler.max_duration_s", task.sampler.max_duration_s, lim::max_duration_s},
@@ -413,14 +461,6 @@ inline void require_plausible(const SceneFile& scene) {
     if (spread.damping_Ns_per_m)
         require_magnitude_at_most("contact_spread.damping_Ns_per_m.max", spread.damping_Ns_per_m->max,
                                   lim::max_contact_damping_Ns_per_m);
-    const ContactSettings& c = scene.contact;
-    if (c.elastic_modulus_Pa)
-        require_magnitude_at_most("contact.elastic_modulus_Pa", *c.elastic_modulus_Pa, lim::max_elastic_modulus_Pa);
-    if (c.layer_thickness_m) require_magnitude_at_most("contact.layer_thickness_m", *c.layer_thickness_m, lim::max_length_m);
-    if (c.dissipation_s_per_m)
-        require_magnitude_at_most("contact.dissipation_s_per_m", *c.dissipation_s_per_m, lim::max_dissipation_s_per_m);
-    if (c.transition_speed_mps)
-        require_magnitude_at_most("contact.transition_speed_mps", *c.transition_speed_mps, lim::max_speed_mps);
 }
 
 // Gives `value` and everything in it the line `line`.
@@ -532,16 +572,17 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     bounds.finish();
     auto contact = root.object("contact", empty);
     contact.number("friction", scene.contact.friction);
-    contact.number("margin_m", scene.contact.margin_m);
-    std::size_t iterations = static_cast<std::size_t>(scene.contact.solver_iterations);
-    contact.count("solver_iterations", iterations, scene_limits::max_solver_iterations);
-    scene.contact.solver_iterations = static_cast<int>(iterations);
-    contact.number("part_facet_m", scene.contact.part_facet_m);
-    contact.number("environment_facet_m", scene.contact.environment_facet_m);
-    contact.number("elastic_modulus_Pa", scene.contact.elastic_modulus_Pa);
-    contact.number("layer_thickness_m", scene.contact.layer_thickness_m);
-    contact.number("dissipation_s_per_m", scene.contact.dissipation_s_per_m);
-    contact.number("transition_speed_mps", scene.contact.transition_speed_mps);
+    for (const std::string& key : contact.keys()) {
+        if (key == "friction") continue;
+        const json::Value& member = *contact.get(key);
+        if (const auto moved = detail::moved_contact_members().find(key); moved != detail::moved_contact_members().end())
+            contact.fail(contact.field(key), member, "has moved to " + moved->second);
+        if (!member.is_object())
+            contact.fail(contact.field(key), member,
+                         "is not a field of this object (a backend's own settings are an object, contact.<backend>)");
+        detail::record_lines(member, contact.field(key), lines);
+        scene.contact.sections.emplace(key, member);
+    }
     contact.finish();
     auto sampler = root.object("sampler", empty);
     sampler.number("max_linear_speed_mps", task.sampler.max_linear_speed_mps);
@@ -609,15 +650,6 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
         require_positive("part.mass_kg", scene.part_mass_kg);
         scene.apparent_inertia.validate();
         require_non_negative("contact.friction", scene.contact.friction);
-        require_positive("contact.margin_m", scene.contact.margin_m);
-        require_nonzero_count("contact.solver_iterations", iterations);
-        require_positive("contact.part_facet_m", scene.contact.part_facet_m);
-        require_positive("contact.environment_facet_m", scene.contact.environment_facet_m);
-        const ContactSettings& c = scene.contact;
-        if (c.elastic_modulus_Pa) require_positive("contact.elastic_modulus_Pa", *c.elastic_modulus_Pa);
-        if (c.layer_thickness_m) require_positive("contact.layer_thickness_m", *c.layer_thickness_m);
-        if (c.dissipation_s_per_m) require_non_negative("contact.dissipation_s_per_m", *c.dissipation_s_per_m);
-        if (c.transition_speed_mps) require_positive("contact.transition_speed_mps", *c.transition_speed_mps);
         require_nonzero_count("planner.particles", scene.particles);
         require_positive("planner.time_budget_s", scene.time_budget_s);
         require_finite_entries("start.position_m", task.start.position);

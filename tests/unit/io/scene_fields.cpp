@@ -181,13 +181,12 @@ TEST_CASE("every documented scene-file field has a row, here or in a backend's t
     const std::set<std::string> documented = documented_fields(std::string(AOBEST_DOCS_DIR) + "/scene-files.md");
     std::set<std::string> covered = members_of(rows);
     // Read by one backend only; their rows are in that backend's tests.
-    for (const char* member : {"dof", "part.meshes", "environment.meshes", "contact.margin_m",
-                               "contact.solver_iterations", "contact.part_facet_m", "contact.environment_facet_m",
-                               "contact.elastic_modulus_Pa", "contact.layer_thickness_m", "contact.dissipation_s_per_m",
-                               "contact.transition_speed_mps"})
-        covered.insert(member);
+    for (const char* member : {"dof", "part.meshes", "environment.meshes"}) covered.insert(member);
     for (const std::string& field : documented) {
         CAPTURE(field);
+        // A backend's own section, contact.<backend>.<member>: its rows are
+        // in that backend's test, which checks them against these docs.
+        if (is_backend_setting(field)) continue;
         CHECK(covered.count(field) == 1);
     }
     for (const std::string& field : members_of(rows)) {

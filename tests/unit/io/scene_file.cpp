@@ -245,3 +245,37 @@ TEST_CASE("a time step that would make a segment take more than a million steps 
     CHECK(message.find("take more than 1e+06 steps") != std::string::npos);
     CHECK(message.find("bad.json:2") != std::string::npos);
 }
+
+TEST_CASE("contact keeps each backend's section as written, for the backend to read") {
+    std::string text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact\": {\"friction\": 0.4,\n    \"engine\": {\"gain\": 2,\n      \"mode\": \"x\"}}\n");
+    const SceneFile file = read_scene(json::parse(text, "sections.json"), "sections.json");
+    CHECK(file.contact.friction == 0.4);
+    REQUIRE(file.contact.sections.count("engine") == 1);
+    CHECK(file.contact.sections.at("engine").find("gain") != nullptr);
+    // Every member's line is recorded, so a backend's later error is placed.
+    CHECK(file.located(InvalidInput("contact.engine.mode", "bad")).message() == "bad (sections.json:9)");
+    // The backend's reader refuses what it does not take, with file and line.
+    double gain = 0.0;
+    try {
+        read_contact_section(file, "engine", [&](detail::ObjectReader& section) { section.number("gain", gain); });
+        FAIL("no error");
+    } catch (const InvalidInput& e) {
+        CHECK(std::string(e.what()) == "aobest: contact.engine.mode: value \"x\" is not a field of this object (sections.json:9)");
+    }
+    CHECK(gain == 2.0);
+    // A section the file does not have reads as empty.
+    read_contact_section(file, "other", [](detail::ObjectReader& section) { CHECK(section.keys().empty()); });
+}
+
+TEST_CASE("contact refuses a member that moved to a backend's section, naming where, and a non-object") {
+    std::string text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact\": {\"margin_m\": 0.0001}\n");
+    CHECK(refusal(text) == "aobest: contact.margin_m: value 1e-04 has moved to contact.bullet.margin_m (bad.json:7)");
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact\": {\"transition_speed_mps\": 0.005}\n");
+    CHECK(refusal(text).find("has moved to contact.simbody.transition_speed_mps") != std::string::npos);
+    text = minimal;
+    text.insert(text.rfind('}'), ",\n  \"contact\": {\"frction\": 0.3}\n");
+    CHECK(refusal(text).find("aobest: contact.frction: value 0.3 is not a field of this object") != std::string::npos);
+}

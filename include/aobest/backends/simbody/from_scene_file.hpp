@@ -1,8 +1,10 @@
 #pragma once
 // A Simbody scene from a scene file (io/scene_file.hpp): boxes only; the
-// file's friction, mesh densities and what it sets of the compliant contact,
-// the defaults of `ContactParams` otherwise.
+// file's friction, and what its section `contact.simbody`
+// (backends/simbody/settings.hpp) sets of the mesh densities and the
+// compliant contact, the defaults of `ContactParams` otherwise.
 
+#include "aobest/backends/simbody/settings.hpp"
 #include "aobest/backends/simbody/simbody_engine.hpp"
 #include "aobest/io/scene_file.hpp"
 
@@ -14,6 +16,7 @@ namespace aobest::simbody {
         detail::refuse("contact_spread", "given",
                        "cannot be used: the Simbody backend gives every body the scene's contact (plan with "
                        "contact spread on the bullet or analytic backend)");
+    const SimbodySettings settings = read_settings(file);
     SimbodyScene scene;
     scene.object = file.part;
     scene.inertia = file.driven_inertia();
@@ -21,13 +24,12 @@ namespace aobest::simbody {
     scene.dof = file.task.dof;
     scene.time_step_s = file.time_step_s;
     scene.contact.friction = file.contact.friction;
-    scene.contact.object_facet_edge_m = file.contact.part_facet_m;
-    scene.contact.environment_facet_edge_m = file.contact.environment_facet_m;
-    const ContactSettings& c = file.contact;
-    if (c.elastic_modulus_Pa) scene.contact.stiffness_Pa = *c.elastic_modulus_Pa;
-    if (c.layer_thickness_m) scene.contact.layer_thickness_m = *c.layer_thickness_m;
-    if (c.dissipation_s_per_m) scene.contact.dissipation_s_per_m = *c.dissipation_s_per_m;
-    if (c.transition_speed_mps) scene.contact.transition_velocity_mps = *c.transition_speed_mps;
+    if (settings.part_facet_m) scene.contact.object_facet_edge_m = *settings.part_facet_m;
+    if (settings.environment_facet_m) scene.contact.environment_facet_edge_m = *settings.environment_facet_m;
+    if (settings.elastic_modulus_Pa) scene.contact.stiffness_Pa = *settings.elastic_modulus_Pa;
+    if (settings.layer_thickness_m) scene.contact.layer_thickness_m = *settings.layer_thickness_m;
+    if (settings.dissipation_s_per_m) scene.contact.dissipation_s_per_m = *settings.dissipation_s_per_m;
+    if (settings.transition_speed_mps) scene.contact.transition_velocity_mps = *settings.transition_speed_mps;
     return scene;
 }
 
