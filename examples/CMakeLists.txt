@@ -3,23 +3,28 @@
 # aobest-bench, the campaigns of the paper's experiments and their tools.
 # Every executable goes to build/examples/.
 
-# An executable over aobest::core and each physics backend that was found
-# (AOBEST_BENCH_WITH_<BACKEND> tells the sources which).
-function(aobest_add_executable name)
-    add_executable(${name} ${ARGN})
-    target_link_libraries(${name} PRIVATE aobest::core)
-    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/examples")
+# A target over aobest::core and each physics backend that was found
+# (AOBEST_BENCH_WITH_<BACKEND> tells the sources which), warnings on.
+function(aobest_use_library target)
+    target_link_libraries(${target} PRIVATE aobest::core)
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-        target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+        target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
     endif()
     if(TARGET aobest::bullet)
-        target_link_libraries(${name} PRIVATE aobest::bullet)
-        target_compile_definitions(${name} PRIVATE AOBEST_BENCH_WITH_BULLET)
+        target_link_libraries(${target} PRIVATE aobest::bullet)
+        target_compile_definitions(${target} PRIVATE AOBEST_BENCH_WITH_BULLET)
     endif()
     if(TARGET aobest::simbody)
-        target_link_libraries(${name} PRIVATE aobest::simbody)
-        target_compile_definitions(${name} PRIVATE AOBEST_BENCH_WITH_SIMBODY)
+        target_link_libraries(${target} PRIVATE aobest::simbody)
+        target_compile_definitions(${target} PRIVATE AOBEST_BENCH_WITH_SIMBODY)
     endif()
+endfunction()
+
+# An executable of examples/, in build/examples/.
+function(aobest_add_executable name)
+    add_executable(${name} ${ARGN})
+    aobest_use_library(${name})
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/examples")
 endfunction()
 
 aobest_add_executable(aobest-custom-dynamics custom_dynamics.cpp)

@@ -21,19 +21,35 @@ else()
     message(STATUS "aobest: no plan pages, aobest-view and --html refuse (needs libjs-three)")
 endif()
 
-# A harness tool: an executable of examples/ that also sees the harness's
-# headers, the shipped scenes and the page's parts.
+# What a harness source needs: its headers, the shipped scenes and the page's
+# parts, CLI11 and nlohmann.
+add_library(aobest-harness INTERFACE)
+target_link_libraries(aobest-harness INTERFACE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(aobest-harness INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(aobest-harness INTERFACE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
+    AOBEST_VIEW_TEMPLATE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/view" AOBEST_THREE_JS_DIR="${three_js_dir}")
+
+# The backends the tools know (scenes.hpp's registry), one source each that
+# registers it, compiled once and linked into every tool. Another engine is
+# one more source linked in (tests/backends/downstream/).
+add_library(aobest-harness-backends OBJECT backends/analytic.cpp backends/bullet.cpp backends/simbody.cpp)
+aobest_use_library(aobest-harness-backends)
+target_link_libraries(aobest-harness-backends PUBLIC aobest-harness)
+
+# A harness tool: an executable of examples/ over the harness and its backends.
 function(aobest_add_harness_tool name)
     aobest_add_executable(${name} ${ARGN})
-    target_link_libraries(${name} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
-    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-    target_compile_definitions(${name} PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
-        AOBEST_VIEW_TEMPLATE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/view" AOBEST_THREE_JS_DIR="${three_js_dir}")
+    target_link_libraries(${name} PRIVATE aobest-harness aobest-harness-backends)
 endfunction()
 
 aobest_add_harness_tool(aobest-demo demo.cpp)
 aobest_add_harness_tool(aobest-plan plan_scene.cpp)
-aobest_add_harness_tool(aobest-bench aobest_bench.cpp)
+# aobest-bench's main, apart, so that a test links it with an engine of its
+# own registered (tests/backends/downstream/).
+add_library(aobest-bench-main OBJECT aobest_bench.cpp)
+aobest_use_library(aobest-bench-main)
+target_link_libraries(aobest-bench-main PUBLIC aobest-harness)
+aobest_add_harness_tool(aobest-bench $<TARGET_OBJECTS:aobest-bench-main>)
 aobest_add_harness_tool(aobest-physics-bench physics_bench.cpp)
 aobest_add_harness_tool(aobest-view aobest_view.cpp)
 

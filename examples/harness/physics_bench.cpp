@@ -17,6 +17,12 @@
 #include "timed_engine.hpp"
 
 #include <aobest/aobest.hpp>
+#ifdef AOBEST_BENCH_WITH_BULLET
+#include <aobest/backends/bullet/from_scene_file.hpp>
+#endif
+#ifdef AOBEST_BENCH_WITH_SIMBODY
+#include <aobest/backends/simbody/from_scene_file.hpp>
+#endif
 
 #include <chrono>
 #include <cstring>

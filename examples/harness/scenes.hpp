@@ -1,7 +1,10 @@
 #pragma once
-// The harness's scene registry: a scene name and a backend name give a
-// query runner. Backends found at configure time add their scenes
-// (AOBEST_BENCH_WITH_BULLET is set by examples/CMakeLists.txt).
+// The harness's registries. Backends: each physics backend the tools know,
+// by name, with the reader of its own scene-file section `contact.<name>` and
+// how a scene file becomes a query runner on it; each registers itself from
+// its own source file (backends/*.cpp, linked into every tool; a downstream
+// engine adds one more, tests/backends/downstream/). Scenes: a scene name
+// and a backend name give a query runner.
 
 #include "cli.hpp"
 #include "plan_trace.hpp"
@@ -10,18 +13,13 @@
 #include <aobest/aobest.hpp>
 #include <aobest/backends/analytic/from_scene_file.hpp>
 #include <aobest/io/scene_file.hpp>
-#ifdef AOBEST_BENCH_WITH_BULLET
-#include <aobest/backends/bullet/from_scene_file.hpp>
-#endif
-#ifdef AOBEST_BENCH_WITH_SIMBODY
-#include <aobest/backends/simbody/from_scene_file.hpp>
-#endif
 
 #include <algorithm>
 #include <array>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -118,6 +116,113 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
                        std::move(executing));
 }
 
+/// A runner for a scene file on `Engine`, whose scene `scene_from` makes from
+/// a file (the backend's from_scene_file.hpp): planning on `planning` (the
+/// planner's step and margins), rollouts on `file` (its step, as judged).
+/// A scene the backend refuses, or whose goal the part cannot reach, is
+/// refused before any planning, with the file and line of the field.
+template <class Engine, class SceneFrom>
+SceneRunner file_runner(const SceneFile& file, const SceneFile& planning, const std::string& name,
+                        const std::string& backend, SceneFrom scene_from) {
+    try {
+        auto judged = make_dynamics(Engine(scene_from(file)), file.task);
+        judged.check_start(nominal_start_belief(file.task.start));
+        judged.check_goal(file.task.goal.goal);
+        return make_runner(name, backend, file.task, make_planning_dynamics(Engine(scene_from(planning)), file.task),
+                           std::move(judged));
+    } catch (const InvalidInput& e) {
+        throw file.located(e);
+    }
+}
+
+/// One physics backend as the tools know it.
+struct Backend {
+    /// A runner named `scene` of a scene file (`file`: as rolled out;
+    /// `planning`: as planned, `SceneFile::planning_scene`).
+    using MakeRunner =
+        std::function<SceneRunner(const SceneFile& file, const SceneFile& planning, const std::string& scene)>;
+
+    std::string name;  ///< `--backend`, and the section `contact.<name>` of a scene file
+    /// Reads and checks that section, throwing InvalidInput that names the
+    /// member; empty: the backend has no settings, and the section must be
+    /// empty. Needs no engine, so a file is checked where the engine was not built.
+    std::function<void(const SceneFile&)> read_settings;
+    MakeRunner make;  ///< empty where the engine was not built
+    /// Whether the shipped benchmark scenes are registered on it (--list).
+    bool runs_shipped_scenes = false;
+};
+
+/// `Backend::make` for an engine whose scene `scene_from(const SceneFile&)` makes.
+template <class Engine, class SceneFrom>
+[[nodiscard]] Backend::MakeRunner runner_of(std::string backend, SceneFrom scene_from) {
+    return [backend = std::move(backend), scene_from](const SceneFile& file, const SceneFile& planning,
+                                                       const std::string& scene) {
+        return file_runner<Engine>(file, planning, scene, backend, scene_from);
+    };
+}
+
+/// The backends the tools know, by name.
+class BackendRegistry {
+public:
+    /// Refuses a second backend of the same name: two sources would claim
+    /// one `--backend` and one scene-file section.
+    void add(Backend backend) {
+        if (backend.name.empty() || find(backend.name) != nullptr)
+            throw std::logic_error("backend registry: '" + backend.name + "' is empty or registered twice");
+        const auto at = std::find_if(backends_.begin(), backends_.end(),
+                                     [&](const Backend& b) { return b.name > backend.name; });
+        backends_.insert(at, std::move(backend));
+    }
+
+    [[nodiscard]] const Backend* find(const std::string& name) const {
+        for (const Backend& b : backends_)
+            if (b.name == name) return &b;
+        return nullptr;
+    }
+
+    [[nodiscard]] const std::vector<Backend>& backends() const { return backends_; }
+
+    /// "analytic, bullet, simbody": for messages.
+    [[nodiscard]] std::string names() const {
+        std::string out;
+        for (const Backend& b : backends_) out += (out.empty() ? "" : ", ") + b.name;
+        return out;
+    }
+
+private:
+    std::vector<Backend> backends_;  // sorted by name: the same order whatever the link order
+};
+
+[[nodiscard]] inline BackendRegistry& backend_registry() {
+    static BackendRegistry registry;
+    return registry;
+}
+
+/// Registers a backend when the program starts: one of these at namespace
+/// scope in a source file linked into the tool (examples/harness/backends/).
+struct BackendRegistration {
+    explicit BackendRegistration(Backend backend) { backend_registry().add(std::move(backend)); }
+};
+
+/// Every section `contact.<name>` of a scene file read by its backend's own
+/// reader, whatever backend the file is planned on (a bad value is refused
+/// before any planning); a section no registered backend has is refused,
+/// naming the known ones (a misspelt `contact.bulet`).
+inline void read_backend_sections(const SceneFile& file) {
+    const BackendRegistry& registry = backend_registry();
+    for (const auto& [name, section] : file.contact.sections)
+        if (registry.find(name) == nullptr)
+            throw file.located(InvalidInput("contact." + name, "value " + section.describe() +
+                                                                   " names no backend: the known backends are " +
+                                                                   registry.names()));
+    for (const Backend& backend : registry.backends()) {
+        if (backend.read_settings)
+            backend.read_settings(file);
+        else
+            read_contact_section(file, backend.name, [](detail::ObjectReader&) {});
+    }
+}
+
 /// The shipped scene files (examples/scenes/, found through AOBEST_SCENE_DIR).
 [[nodiscard]] inline std::string shipped_scene(const std::string& name) {
     return std::string(AOBEST_SCENE_DIR) + "/" + name + ".json";
@@ -150,36 +255,12 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     file.task.assembly.threads = settings.threads;
     if (settings.without_contact_spread) file.task.contact_spread = {};
     if (settings.plan_time_step_s > 0.0) file.plan_time_step_s = settings.plan_time_step_s;
+    read_backend_sections(file);
     const SceneFile planning = file.planning_scene();
     const std::string name = file.task.name.empty() ? path : file.task.name;
-    // Planning at its step and with its margins; rollouts at the file's step, as judged.
-    // A scene the backend refuses, or whose goal the part cannot reach, is
-    // refused before any planning, with the file and line of the field.
-    auto runner_on = [&]<class Engine>(auto scene_from) {
-        try {
-            auto judged = make_dynamics(Engine(scene_from(file)), file.task);
-            judged.check_start(nominal_start_belief(file.task.start));
-            judged.check_goal(file.task.goal.goal);
-            return make_runner(name, backend, file.task, make_planning_dynamics(Engine(scene_from(planning)), file.task),
-                               std::move(judged));
-        } catch (const InvalidInput& e) {
-            throw file.located(e);
-        }
-    };
-    if (backend == "analytic")
-        return runner_on.template operator()<analytic::PlanarBoxEngine>(
-            [](const SceneFile& f) { return analytic::scene_from(f); });
-#ifdef AOBEST_BENCH_WITH_BULLET
-    if (backend == "bullet")
-        return runner_on.template operator()<bullet::BulletEngine>(
-            [](const SceneFile& f) { return bullet::scene_from(f); });
-#endif
-#ifdef AOBEST_BENCH_WITH_SIMBODY
-    if (backend == "simbody")
-        return runner_on.template operator()<simbody::SimbodyEngine>(
-            [](const SceneFile& f) { return simbody::scene_from(f); });
-#endif
-    return std::nullopt;
+    const Backend* entry = backend_registry().find(backend);
+    if (entry == nullptr || !entry->make) return std::nullopt;
+    return entry->make(file, planning, name);
 }
 
 /// The paper's five benchmarks, shipped as scene files.
@@ -203,12 +284,8 @@ inline constexpr std::array<const char*, 2> wide_peg_scenes{"peg-3d-wide", "peg-
                                     make_dynamics(analytic::PlanarBoxEngine(toy.scene), toy.task));
              }}};
         std::vector<std::string> engines;
-#ifdef AOBEST_BENCH_WITH_BULLET
-        engines.emplace_back("bullet");
-#endif
-#ifdef AOBEST_BENCH_WITH_SIMBODY
-        engines.emplace_back("simbody");
-#endif
+        for (const Backend& backend : backend_registry().backends())
+            if (backend.make && backend.runs_shipped_scenes) engines.push_back(backend.name);
         auto add = [&](const std::string& scene) {
             for (const auto& engine : engines)
                 list.push_back({scene, engine, [scene, engine](const RunnerSettings& settings) {
