@@ -93,6 +93,34 @@ if(TARGET aobest::simbody)
     target_compile_definitions(aobest-simbody-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
         AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 endif()
+# A fourth backend from outside the library (tests/backends/downstream/): the
+# floor engine passes the conformance suite; registered by the one source it
+# brings, linked with aobest-bench's main and the shipped backends, it plans a
+# scene file of its own, whose section contact.floor its own reader checks.
+aobest_add_test_executable(aobest-downstream-tests backends/downstream/conformance.cpp)
+if(TARGET aobest-bench-main)
+    add_executable(aobest-bench-with-floor $<TARGET_OBJECTS:aobest-bench-main> backends/downstream/register.cpp)
+    aobest_use_library(aobest-bench-with-floor)
+    target_link_libraries(aobest-bench-with-floor PRIVATE aobest-harness aobest-harness-backends)
+    set(floor_scene "${CMAKE_CURRENT_SOURCE_DIR}/backends/downstream/floor.json")
+    aobest_add_expect_test(backend.downstream_plans_through_aobest_bench EXIT 0
+        MATCH "scene floor-press, backend floor \\(rollouts on floor\\).*solve rate +1\\.000"
+        COMMAND $<TARGET_FILE:aobest-bench-with-floor> --scene-file "${floor_scene}" --backend floor --planner best
+            --particles 5 --queries 1 --time 60 --max-expansions 3000 --rollouts 20)
+    aobest_add_expect_test(backend.downstream_refuses_a_bad_setting_by_name EXIT nonzero
+        MATCH "contact\\.floor\\.stiffness_N_per_m: value -5 must be > 0 \\(.*floor\\.json:[0-9]+\\)"
+        COMMAND $<TARGET_FILE:aobest-bench-with-floor> --scene-file "${floor_scene}" --backend floor
+            --set contact.floor.stiffness_N_per_m=-5 --queries 1 --time 1)
+    aobest_add_expect_test(backend.downstream_named_among_the_known EXIT nonzero
+        MATCH "contact\\.flor: value an object names no backend: the known backends are analytic, bullet, floor, simbody"
+        COMMAND $<TARGET_FILE:aobest-bench-with-floor> --scene-file "${floor_scene}" --backend floor
+            --set "contact.flor={}" --queries 1 --time 1)
+    # The same file on the tools as shipped: no backend reads contact.floor.
+    aobest_add_expect_test(backend.shipped_tools_refuse_an_unknown_section EXIT nonzero
+        MATCH "contact\\.floor: value an object names no backend: the known backends are analytic, bullet, simbody \\(.*floor\\.json:[0-9]+\\)"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene-file "${floor_scene}" --backend analytic --queries 1 --time 1)
+endif()
+
 aobest_add_expect_test(simbody.compat_header_refuses_unknown_simbody EXIT nonzero
     MATCH "does not hold Simbody 3.7's index-type macro"
     COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compat-refuses"
