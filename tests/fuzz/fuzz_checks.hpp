@@ -485,20 +485,11 @@ inline void expect_usable(const SceneFile& scene) {
     require_positive("part.mass_kg", scene.part_mass_kg);
     scene.apparent_inertia.validate();
     require_non_negative("contact.friction", scene.contact.friction);
-    require_positive("contact.margin_m", scene.contact.margin_m);
-    expect(scene.contact.solver_iterations >= 1,
-           "contact.solver_iterations is " + std::to_string(scene.contact.solver_iterations) + " (documented >= 1)");
-    require_positive("contact.part_facet_m", scene.contact.part_facet_m);
-    require_positive("contact.environment_facet_m", scene.contact.environment_facet_m);
-    const ContactSettings& c = scene.contact;
-    if (c.elastic_modulus_Pa) require_positive("contact.elastic_modulus_Pa", *c.elastic_modulus_Pa);
-    if (c.layer_thickness_m) require_positive("contact.layer_thickness_m", *c.layer_thickness_m);
-    if (c.dissipation_s_per_m) require_non_negative("contact.dissipation_s_per_m", *c.dissipation_s_per_m);
-    if (c.transition_speed_mps) require_positive("contact.transition_speed_mps", *c.transition_speed_mps);
+    for (const auto& [name, section] : scene.contact.sections)
+        expect(section.is_object(), "contact." + name + " was kept but is not an object");
     expect(scene.particles >= 1, "planner.particles is 0");
     require_positive("planner.time_budget_s", scene.time_budget_s);
     require_positive("planner.time_rate_W", task.time_rate_W);
-    expect(task.sampler.dof == task.dof, "the sampler's dof is not the task's");
     task.goal.validate();
     task.noise.validate();
     task.contact_spread.validate();
@@ -517,8 +508,28 @@ inline void expect_usable(const SceneFile& scene) {
            "the planning scene is not the scene at planner.time_step_s");
     // What the planner and every backend build from the file (mesh parts add
     // their vertices, which are not read here).
-    (void)GridCellMap<6>(task.cell_size);
+    (void)GridCellMap<6>(task.cell_size());
     if (scene.part_meshes.empty()) (void)Impedance(task.assembly.impedance, scene.driven_inertia());
+}
+
+// A backend's settings reader on an accepted scene: a refusal names a member
+// of the backend's section and the file; what it accepts passes the bounds
+// the backend checks (`validate`) again.
+template <class Read>
+void expect_settings_read(const std::string& backend, Read read) {
+    try {
+        const auto settings = read();
+        try {
+            settings.validate();
+        } catch (const InvalidInput& e) {
+            throw Finding("the " + backend + " settings were read, then refused: " + e.what());
+        }
+    } catch (const InvalidInput& e) {
+        expect(e.field().rfind("contact." + backend, 0) == 0,
+               "the " + backend + " settings reader refuses a field outside its section: " + e.field());
+        expect(std::string(e.what()).find("fuzz/scene.json") != std::string::npos,
+               "the " + backend + " settings reader refuses without the file: " + e.what());
+    }
 }
 
 }  // namespace detail

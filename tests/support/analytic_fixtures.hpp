@@ -3,7 +3,6 @@
 
 #include "aobest/aobest.hpp"
 
-#include <limits>
 
 namespace aobest::test {
 
@@ -53,10 +52,7 @@ private:
         t.goal.rest_speed_mps = 0.01;
         t.noise.translation_sigma_m = 0.0003;
         t.noise.rotation_sigma_rad = 0.002;
-        t.sampler.dof = t.dof;
         t.sampler.max_duration_s = 0.3;
-        t.cell_size << 0.005, std::numeric_limits<double>::infinity(), 0.005, std::numeric_limits<double>::infinity(),
-            0.1, std::numeric_limits<double>::infinity();
         t.assembly.bounds.min_position_m = Vector3(-0.03, -1.0, -0.03);
         t.assembly.bounds.max_position_m = Vector3(0.04, 1.0, 0.02);
         return t;

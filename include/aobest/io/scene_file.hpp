@@ -442,8 +442,7 @@ inline void require_plausible(const SceneFile& scene) {
         {"planner.time_rate_W", task.time_rate_W, lim::max_time_rate_W},
     };
     for (const Magnitude& m : magnitudes) require_magnitude_at_most(m.field, m.value, m.max);
-    for (int a = 0; a < 3; ++a)
-        if (std::isfinite(task.cell_size[a])) require_magnitude_at_most("cells.position_m", task.cell_size[a], lim::max_length_m);
+    require_magnitude_at_most("cells.position_m", task.cell_position_m, lim::max_length_m);
     require_entries_at_most("start.position_m", task.start.position, lim::max_length_m);
     require_entries_at_most("goal.position_m", task.goal.goal.position, lim::max_length_m);
     for (int a = 0; a < 3; ++a) {
@@ -514,11 +513,9 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
         if (!name->is_string()) root.fail("name", *name, "must be a string");
         task.name = std::get<std::string>(name->data);
     }
-    task.dof = DofProjection::spatial6;
     root.choice("dof", task.dof,
                 std::array{DofProjection::planar3, DofProjection::spatial5, DofProjection::spatial6},
                 "must be one of \"3d\", \"5d\", \"6d\"");
-    task.sampler.dof = task.dof;
     root.number("time_step_s", scene.time_step_s);
 
     auto part = root.object("part", empty);
@@ -595,22 +592,17 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     sampler.number("steer_rotation_length_m", task.sampler.steer_rotation_length_m);
     sampler.finish();
     auto cells = root.object("cells", empty);
-    double cell_position = 0.005, cell_rotation = 0.1;
-    cells.number("position_m", cell_position);
-    cells.number("rotation_rad", cell_rotation);
+    cells.number("position_m", task.cell_position_m);
+    cells.number("rotation_rad", task.cell_rotation_rad);
     cells.number("spread_m", task.planner.spread_cell);
     cells.finish();
-    const AxisMask free = free_axes(task.dof);
     try {
-        require_positive("cells.position_m", cell_position);
-        require_positive("cells.rotation_rad", cell_rotation);
+        require_positive("cells.position_m", task.cell_position_m);
+        require_positive("cells.rotation_rad", task.cell_rotation_rad);
         require_non_negative("cells.spread_m", task.planner.spread_cell);
     } catch (const InvalidInput& e) {
         throw scene.located(e);
     }
-    for (int a = 0; a < 6; ++a)
-        task.cell_size[a] = free[static_cast<std::size_t>(a)] ? (a < 3 ? cell_position : cell_rotation)
-                                                               : std::numeric_limits<double>::infinity();
     auto planner = root.object("planner", empty);
     planner.count("particles", scene.particles, scene_limits::max_particles);
     planner.number("time_budget_s", scene.time_budget_s);

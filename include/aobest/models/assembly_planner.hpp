@@ -27,9 +27,6 @@ using AssemblyBest = Best<Dynamics, ParticleGoalBall, PiecewiseLinearVelocity, G
 template <class Dynamics>
 [[nodiscard]] AssemblyBest<Dynamics> make_best(const Dynamics& dynamics, const AssemblyTask& task,
                                                ParticleBelief start, std::uint64_t seed) {
-    if (task.sampler.dof != task.dof)
-        detail::refuse("sampler.dof", std::string(to_string(task.sampler.dof)),
-                       "differs from the task's dof " + std::string(to_string(task.dof)));
     if (task.planner.directed_share > 0.0 && !task.assembly.bounds.finite())
         detail::refuse("planner.directed_share", detail::describe(task.planner.directed_share),
                        "needs finite bounds.min_position_m and bounds.max_position_m to draw targets in");
@@ -37,8 +34,8 @@ template <class Dynamics>
     dynamics.check_start(start);
     dynamics.check_goal(task.goal.goal);
     return AssemblyBest<Dynamics>(dynamics, ParticleGoalBall(task.planning_goal()),
-                                  PiecewiseLinearVelocity(task.sampler, dynamics.time_step(), task.assembly.bounds),
-                                  GridCellMap6(task.cell_size), std::move(start), task.planner,
+                                  PiecewiseLinearVelocity(task.sampler, task.dof, dynamics.time_step(), task.assembly.bounds),
+                                  GridCellMap6(task.cell_size()), std::move(start), task.planner,
                                   Rng::derive_seed(seed, 0xB357));
 }
 

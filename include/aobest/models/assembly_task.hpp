@@ -51,8 +51,18 @@ struct AssemblyTask {
     double time_rate_W = 0.01;   ///< l_min of the spring-work cost
     PlanningMargins margins;
     PiecewiseLinearVelocityParams sampler;
-    Vector6 cell_size = Vector6::Constant(std::numeric_limits<double>::infinity());  ///< per projection axis
+    double cell_position_m = 0.005;  ///< B-EST's cell edge on the free translational axes of `dof`
+    double cell_rotation_rad = 0.1;  ///< and on its free rotational axes
     BestParams planner;
+
+    /// The cell edge per projection axis; a locked axis of `dof` has none (+inf).
+    [[nodiscard]] Vector6 cell_size() const {
+        const AxisMask free = free_axes(dof);
+        Vector6 size = Vector6::Constant(std::numeric_limits<double>::infinity());
+        for (int a = 0; a < 6; ++a)
+            if (free[static_cast<std::size_t>(a)]) size[a] = a < 3 ? cell_position_m : cell_rotation_rad;
+        return size;
+    }
 
     /// Refuses a start or a goal outside the set-point bounds: the planner
     /// could never leave the one nor reach the other.

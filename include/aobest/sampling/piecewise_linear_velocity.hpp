@@ -49,7 +49,6 @@ struct PiecewiseLinearVelocityParams {
     double stop_duration_s = 0.2;          ///< stop controls: ramp to rest over this, > 0
     double settle_duration_s = 0.3;        ///< stop controls: then hold still this long, >= 0
     double steer_rotation_length_m = 0.05;  ///< steering distance: metres per radian, >= 0
-    DofProjection dof = DofProjection::planar3;
 
     /// Most physics steps one segment may take: a segment's set points are
     /// ramped into memory, so a mistyped step (1e-9 s) is refused by name
@@ -84,10 +83,12 @@ struct PiecewiseLinearVelocityParams {
 
 class PiecewiseLinearVelocity {
 public:
-    /// `targets`: where `sample_target` draws (it needs finite position bounds).
-    PiecewiseLinearVelocity(const PiecewiseLinearVelocityParams& params, double time_step_s,
+    /// Samples on the free axes of `dof` (the task's: a sampler has no DoF of
+    /// its own to disagree with); `targets`: where `sample_target` draws (it
+    /// needs finite position bounds).
+    PiecewiseLinearVelocity(const PiecewiseLinearVelocityParams& params, DofProjection dof, double time_step_s,
                             const SetPointBounds& targets = {})
-        : params_(params), time_step_s_(time_step_s), free_(free_axes(params.dof)), targets_(targets) {
+        : params_(params), time_step_s_(time_step_s), free_(free_axes(dof)), targets_(targets) {
         require_positive("time_step_s", time_step_s);
         params.validate(time_step_s);
         targets.validate();

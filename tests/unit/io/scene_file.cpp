@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <string>
 
 using namespace aobest;
@@ -278,4 +279,50 @@ TEST_CASE("contact refuses a member that moved to a backend's section, naming wh
     text = minimal;
     text.insert(text.rfind('}'), ",\n  \"contact\": {\"frction\": 0.3}\n");
     CHECK(refusal(text).find("aobest: contact.frction: value 0.3 is not a field of this object") != std::string::npos);
+}
+
+TEST_CASE("a member the file leaves out has the C++ default: the reader starts from the structs") {
+    std::string text = minimal;
+    text.erase(text.find("  \"dof\": \"3d\",\n"), std::string("  \"dof\": \"3d\",\n").size());
+    const SceneFile file = read_scene(json::parse(text, "defaults.json"), "defaults.json");
+    const SceneFile scene_defaults;
+    const AssemblyTask task_defaults;
+    const AssemblyTask& task = file.task;
+    CHECK(task.dof == task_defaults.dof);
+    CHECK(task.cell_position_m == task_defaults.cell_position_m);
+    CHECK(task.cell_rotation_rad == task_defaults.cell_rotation_rad);
+    CHECK(task.cell_size() == task_defaults.cell_size());
+    CHECK(task.planner.spread_cell == task_defaults.planner.spread_cell);
+    CHECK(task.sampler.max_linear_speed_mps == task_defaults.sampler.max_linear_speed_mps);
+    CHECK(task.sampler.max_duration_s == task_defaults.sampler.max_duration_s);
+    CHECK(task.sampler.steer_rotation_length_m == task_defaults.sampler.steer_rotation_length_m);
+    CHECK(task.goal.radius_m == task_defaults.goal.radius_m);
+    CHECK(task.goal.approach_radius_m == task_defaults.goal.approach_radius_m);
+    CHECK(task.noise.translation_sigma_m == task_defaults.noise.translation_sigma_m);
+    CHECK(task.assembly.impedance.translational_stiffness_N_per_m ==
+          task_defaults.assembly.impedance.translational_stiffness_N_per_m);
+    CHECK(task.assembly.limits.max_force_N == task_defaults.assembly.limits.max_force_N);
+    CHECK(task.assembly.bounds.max_rotation_rad == task_defaults.assembly.bounds.max_rotation_rad);
+    CHECK(task.planner.goal_bias == task_defaults.planner.goal_bias);
+    CHECK(task.planner.guide_nodes == task_defaults.planner.guide_nodes);
+    CHECK(task.belief_sampling == task_defaults.belief_sampling);
+    CHECK(task.time_rate_W == task_defaults.time_rate_W);
+    CHECK(task.margins.wrench_fraction == task_defaults.margins.wrench_fraction);
+    CHECK(file.time_step_s == scene_defaults.time_step_s);
+    CHECK(file.plan_time_step_s == file.time_step_s);  // documented: default equal to time_step_s
+    CHECK(file.particles == scene_defaults.particles);
+    CHECK(file.time_budget_s == scene_defaults.time_budget_s);
+    CHECK(file.part_mass_kg == scene_defaults.part_mass_kg);
+    CHECK(file.apparent_inertia.mass_kg == scene_defaults.apparent_inertia.mass_kg);
+    CHECK(file.contact.friction == scene_defaults.contact.friction);
+}
+
+TEST_CASE("the DoF is the task's alone: the cells follow it") {
+    AssemblyTask task;
+    task.dof = DofProjection::spatial5;
+    const double inf = std::numeric_limits<double>::infinity();
+    CHECK(task.cell_size() == Vector6(task.cell_position_m, task.cell_position_m, task.cell_position_m,
+                                      task.cell_rotation_rad, task.cell_rotation_rad, inf));
+    task.dof = DofProjection::planar3;
+    CHECK(task.cell_size() == Vector6(task.cell_position_m, inf, task.cell_position_m, inf, task.cell_rotation_rad, inf));
 }

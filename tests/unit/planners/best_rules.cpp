@@ -148,7 +148,7 @@ TEST_CASE("near the goal B-EST tries the stop controls") {
     Termination stop = Termination::after_iterations(20000);
     REQUIRE(planner.plan(stop).solved());
     const ParticleGoalBall goal(fs.task.goal);
-    const PiecewiseLinearVelocity sampler(fs.task.sampler, fs.dynamics.time_step());
+    const PiecewiseLinearVelocity sampler(fs.task.sampler, fs.task.dof, fs.dynamics.time_step());
     const auto& nodes = planner.tree().nodes();
     std::size_t holds = 0;
     for (const auto& node : nodes) {
@@ -187,7 +187,7 @@ TEST_CASE("with a goal hold the plan ends holding its set point still, in the go
     REQUIRE(plan.solved());
     REQUIRE(plan.controls.size() >= 2);
     const ParticleGoalBall goal(fs.task.goal);
-    const PiecewiseLinearVelocity sampler(fs.task.sampler, fs.dynamics.time_step());
+    const PiecewiseLinearVelocity sampler(fs.task.sampler, fs.task.dof, fs.dynamics.time_step());
     CHECK(same_controls({plan.controls.back()}, {sampler.hold(0.45)}));
     CHECK(plan.controls.back().end_twist.isZero());
     CHECK(goal.contains(plan.beliefs.back()));
@@ -242,12 +242,12 @@ struct SampleOnly {
 TEST_CASE("a goal hold is refused by name when the sampler cannot hold") {
     FreeSpaceTask fs;
     fs.task.planner.goal_hold_s = 0.3;
-    const SampleOnly sampler{PiecewiseLinearVelocity(fs.task.sampler, fs.dynamics.time_step())};
+    const SampleOnly sampler{PiecewiseLinearVelocity(fs.task.sampler, fs.task.dof, fs.dynamics.time_step())};
     CHECK_THROWS_WITH_AS((void)make_best(fs.dynamics, ParticleGoalBall(fs.task.goal), sampler,
-                                         GridCellMap6(fs.task.cell_size), fs.task.start_belief(2, 1), fs.task.planner, 1),
+                                         GridCellMap6(fs.task.cell_size()), fs.task.start_belief(2, 1), fs.task.planner, 1),
                          doctest::Contains("planner.goal_hold_s"), InvalidInput);
     fs.task.planner.goal_hold_s = 0.0;
-    CHECK_NOTHROW((void)make_best(fs.dynamics, ParticleGoalBall(fs.task.goal), sampler, GridCellMap6(fs.task.cell_size),
+    CHECK_NOTHROW((void)make_best(fs.dynamics, ParticleGoalBall(fs.task.goal), sampler, GridCellMap6(fs.task.cell_size()),
                                   fs.task.start_belief(2, 1), fs.task.planner, 1));
 }
 

@@ -45,8 +45,8 @@ auto slow_planner(const FreeSpaceTask& fs, std::uint64_t seed) {
     GoalBallParams unreachable = t.goal;
     unreachable.goal.position = Vector3(1.0, 0.0, 1.0);
     return make_best(SlowDynamics{fs.dynamics}, ParticleGoalBall(unreachable),
-                     PiecewiseLinearVelocity(t.sampler, fs.dynamics.time_step(), t.assembly.bounds),
-                     GridCellMap6(t.cell_size), t.start_belief(4, seed), t.planner, seed);
+                     PiecewiseLinearVelocity(t.sampler, t.dof, fs.dynamics.time_step(), t.assembly.bounds),
+                     GridCellMap6(t.cell_size()), t.start_belief(4, seed), t.planner, seed);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {

@@ -13,9 +13,8 @@ TEST_CASE("sampled ramps respect speed bounds, duration quanta and the DoF proje
     params.min_duration_s = 0.05;
     params.max_duration_s = 0.3;
     params.stop_probability = 0.25;
-    params.dof = DofProjection::planar3;
     const double dt = 0.001;
-    const PiecewiseLinearVelocity sampler(params, dt);
+    const PiecewiseLinearVelocity sampler(params, DofProjection::planar3, dt);
     Rng rng(1);
     const ParticleBelief belief;
     int stops = 0;
@@ -44,15 +43,15 @@ TEST_CASE("the sampler refuses bounds it cannot honour") {
     PiecewiseLinearVelocityParams params;
     params.max_duration_s = 0.01;
     params.min_duration_s = 0.02;
-    CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, 0.001), doctest::Contains("sampler.max_duration_s"),
+    CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, DofProjection::planar3, 0.001), doctest::Contains("sampler.max_duration_s"),
                          InvalidInput);
     params = {};
     params.max_linear_speed_mps = -1.0;
-    CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, 0.001), doctest::Contains("-1"), InvalidInput);
+    CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, DofProjection::planar3, 0.001), doctest::Contains("-1"), InvalidInput);
 }
 
 TEST_CASE("a hold keeps the set point still for whole time steps, and refuses a duration it cannot take") {
-    const PiecewiseLinearVelocity sampler({}, 0.002);
+    const PiecewiseLinearVelocity sampler({}, DofProjection::planar3, 0.002);
     const SetPointRamp hold = sampler.hold(0.8013);
     CHECK(hold.end_twist.isZero(0.0));
     CHECK(hold.duration_s == doctest::Approx(0.802));
@@ -64,13 +63,12 @@ TEST_CASE("a hold keeps the set point still for whole time steps, and refuses a 
 
 TEST_CASE("steering draws targets inside the bounds and ramps the set point toward them") {
     PiecewiseLinearVelocityParams params;
-    params.dof = DofProjection::planar3;
     params.max_linear_speed_mps = 0.05;
     SetPointBounds bounds;
     bounds.min_position_m = Vector3(-0.02, -1.0, 0.0);
     bounds.max_position_m = Vector3(0.02, 1.0, 0.04);
     bounds.max_rotation_rad = 0.2;
-    const PiecewiseLinearVelocity sampler(params, 0.001, bounds);
+    const PiecewiseLinearVelocity sampler(params, DofProjection::planar3, 0.001, bounds);
     Rng rng(3);
     ParticleBelief belief;
     belief.particles.resize(1);
@@ -96,7 +94,7 @@ TEST_CASE("steering draws targets inside the bounds and ramps the set point towa
     const SetPointRamp u = sampler.steer(belief, near, rng);
     CHECK(0.5 * u.end_twist[0] * u.duration_s == doctest::Approx(0.001));
     // Without finite bounds there is nowhere to draw targets.
-    const PiecewiseLinearVelocity unbounded(params, 0.001);
+    const PiecewiseLinearVelocity unbounded(params, DofProjection::planar3, 0.001);
     CHECK_THROWS_WITH_AS((void)unbounded.sample_target(rng), doctest::Contains("bounds.min_position_m"),
                          InvalidInput);
 }
@@ -118,11 +116,10 @@ SetPoint after(const SetPoint& start, const std::vector<SetPointRamp>& run, doub
 
 TEST_CASE("a shortcut drops the holds and straightens the run: same end pose and twist, same speed limits") {
     PiecewiseLinearVelocityParams params;
-    params.dof = DofProjection::planar3;
     params.max_linear_speed_mps = 0.05;
     params.max_angular_speed_radps = 0.5;
     const double dt = 0.001;
-    const PiecewiseLinearVelocity sampler(params, dt);
+    const PiecewiseLinearVelocity sampler(params, DofProjection::planar3, dt);
     ParticleBelief belief;
     belief.set_point.twist << 0.01, 0.0, -0.02, 0.0, 0.1, 0.0;
     auto twist = [](double x, double z, double pitch) { return (Twist() << x, 0.0, z, 0.0, pitch, 0.0).finished(); };
@@ -153,8 +150,7 @@ TEST_CASE("a shortcut drops the holds and straightens the run: same end pose and
 
 TEST_CASE("a shortcut is refused when nothing would change; a run of holds shortcuts to nothing") {
     PiecewiseLinearVelocityParams params;
-    params.dof = DofProjection::planar3;
-    const PiecewiseLinearVelocity sampler(params, 0.001);
+    const PiecewiseLinearVelocity sampler(params, DofProjection::planar3, 0.001);
     const ParticleBelief at_rest;
     const Twist v = (Twist() << 0.03, 0.0, 0.0, 0.0, 0.0, 0.0).finished();
     // Already straight: ramp up to v, keep v.

@@ -19,7 +19,6 @@
 #include "aobest/models/assembly_task.hpp"
 #include "aobest/models/impedance.hpp"
 
-#include <limits>
 
 namespace aobest::analytic {
 
@@ -65,13 +64,12 @@ struct ToyPeg {
     task.assembly.bounds.min_position_m = Vector3(-0.025, -1.0, -0.03);
     task.assembly.bounds.max_position_m = Vector3(0.025, 1.0, 0.06);
     task.assembly.bounds.max_rotation_rad = 0.2;
-    task.sampler.dof = task.dof;
     task.sampler.max_linear_speed_mps = 0.05;
     task.sampler.max_angular_speed_radps = 0.3;
     task.sampler.min_duration_s = 0.05;
     task.sampler.max_duration_s = 0.8;
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    task.cell_size << 0.005, inf, 0.005, inf, 0.1, inf;
+    task.cell_position_m = 0.005;
+    task.cell_rotation_rad = 0.1;
     return toy;
 }
 
