@@ -31,19 +31,17 @@ template <ContactEngine Engine, CostFunction<ImpedanceSample> Cost>
 [[nodiscard]] AssemblyBest<PlanningDynamics<Engine, Cost>> make_best(const PlanningDynamics<Engine, Cost>& dynamics,
                                                                      const AssemblyTask& task, ParticleBelief start,
                                                                      std::uint64_t seed) {
-    if (task.sampler.dof != task.dof)
-        detail::refuse("sampler.dof", std::string(to_string(task.sampler.dof)),
-                       "differs from the task's dof " + std::string(to_string(task.dof)));
     if (task.planner.directed_share > 0.0 && !task.assembly.bounds.finite())
         detail::refuse("planner.directed_share", detail::describe(task.planner.directed_share),
                        "needs finite bounds.min_position_m and bounds.max_position_m to draw targets in");
     task.require_poses_within_bounds();
     dynamics.check_start(start);
     dynamics.check_goal(task.goal.goal);
-    return AssemblyBest<PlanningDynamics<Engine, Cost>>(dynamics, ParticleGoalBall(task.planning_goal()),
-                                  PiecewiseLinearVelocity(task.sampler, dynamics.time_step(), task.assembly.bounds),
-                                  GridCellMap6(task.cell_size), std::move(start), task.planner,
-                                  Rng::derive_seed(seed, 0xB357));
+    return AssemblyBest<PlanningDynamics<Engine, Cost>>(
+        dynamics, ParticleGoalBall(task.planning_goal()),
+        PiecewiseLinearVelocity(task.sampler, task.dof, dynamics.time_step(), task.assembly.bounds),
+        GridCellMap6(task.cell_size()), std::move(start), task.planner,
+        Rng::derive_seed(seed, 0xB357));
 }
 
 }  // namespace aobest
