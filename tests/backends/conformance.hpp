@@ -8,6 +8,9 @@
 //       whose top face is at z = floor_top_m
 //   static constexpr bool spin_locked_about_object_axis = ...;  // 5 DoF: the
 //       locked spin is about the object's axis (true) or world z (false)
+// and its engine reports the axes it leaves free, `engine.dof()` (the
+// locked-DoF checks need it; the planners do not, so ContactEngine does not
+// ask for it)
 // and applies the suite with TEST_CASE_TEMPLATE_APPLY(aobest_conformance, ...).
 
 #include "aobest/aobest.hpp"

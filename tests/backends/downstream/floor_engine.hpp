@@ -9,6 +9,7 @@
 
 #include <aobest/concepts/contact_engine.hpp>
 #include <aobest/errors.hpp>
+#include <aobest/geometry/dof.hpp>
 #include <aobest/geometry/pose.hpp>
 #include <aobest/geometry/rigid_inertia.hpp>
 
