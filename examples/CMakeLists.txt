@@ -1,5 +1,5 @@
 # Examples a user copies, each on the library's public headers only, and
-# (harness/) the benchmark harness: the README's demo, aobest-plan,
+# (benchmark_harness/) the benchmark harness: the README's demo, aobest-plan,
 # aobest-bench, the campaigns of the paper's experiments and their tools.
 # Every executable goes to build/examples/.
 
@@ -33,4 +33,4 @@ if(TARGET aobest::bullet)
     aobest_add_executable(aobest-plan-scene-file plan_scene_file.cpp)
 endif()
 
-add_subdirectory(harness)
+add_subdirectory(benchmark_harness)

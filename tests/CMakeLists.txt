@@ -37,18 +37,18 @@ aobest_add_test_executable(aobest-unit-tests
     unit/geometry/pose.cpp
     unit/sampling/random.cpp
     unit/sampling/grid_cell_map.cpp
-    unit/sampling/piecewise_linear_velocity.cpp
     unit/sampling/normal_quantile.cpp
-    unit/belief/particle_belief.cpp
-    unit/belief/adopt_grasps.cpp
-    unit/cost/spring_work.cpp
-    unit/models/impedance.cpp
-    unit/models/assembly_dynamics.cpp
-    unit/models/particle_goal_ball.cpp
-    unit/models/monte_carlo.cpp
-    unit/models/bad_input.cpp
-    unit/models/assembly_problem.cpp
-    unit/models/robust_planning.cpp
+    unit/assembly/piecewise_linear_velocity.cpp
+    unit/assembly/particle_belief.cpp
+    unit/assembly/adopt_grasps.cpp
+    unit/assembly/spring_work.cpp
+    unit/assembly/impedance.cpp
+    unit/assembly/assembly_dynamics.cpp
+    unit/assembly/particle_goal_ball.cpp
+    unit/assembly/monte_carlo.cpp
+    unit/assembly/bad_input.cpp
+    unit/assembly/assembly_problem.cpp
+    unit/assembly/robust_planning.cpp
     unit/planners/search_tree.cpp
     unit/planners/best.cpp
     unit/planners/best_rules.cpp
@@ -133,18 +133,21 @@ add_subdirectory(static/compile_fail)
 add_subdirectory(cmake)
 
 # Layers point down (docs/design.md): the headers as they are, and the check
-# itself failing on a core header that includes a backend.
+# itself failing on io including a backend and on the planners including the
+# assembly model.
 add_test(NAME layering.headers_point_down
     COMMAND "${CMAKE_COMMAND}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
         -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
 add_test(NAME layering.examples_use_public_headers
     COMMAND "${CMAKE_COMMAND}" "-DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples"
         -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/examples_use_public_headers.cmake")
-add_test(NAME layering.refuses_a_core_header_including_a_backend
-    COMMAND "${CMAKE_COMMAND}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
-        "-DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake"
-        "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering-bad-include"
-        -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/refuses_bad_include.cmake")
+foreach(leak IN ITEMS backend assembly)
+    add_test(NAME layering.refuses_an_include_of_${leak}_from_below
+        COMMAND "${CMAKE_COMMAND}" "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
+            "-DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake"
+            "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering-bad-include-${leak}" -DLEAK=${leak}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/refuses_bad_include.cmake")
+endforeach()
 
 # Output paths are checked before any planning (a 60 s budget would show).
 if(TARGET aobest-bench)
@@ -223,12 +226,12 @@ if(TARGET aobest-bench)
     if(Python3_Interpreter_FOUND)
         add_test(NAME harness.eval_json_both_readings
             COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:aobest-bench> -DPYTHON=${Python3_EXECUTABLE}
-                -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/harness/eval_json_consistent.py
-                -DFAILURES=${CMAKE_CURRENT_SOURCE_DIR}/harness/rollout_failures_counts.py
-                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/harness/eval_json.cmake)
+                -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/benchmark_harness/eval_json_consistent.py
+                -DFAILURES=${CMAKE_CURRENT_SOURCE_DIR}/benchmark_harness/rollout_failures_counts.py
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_harness/eval_json.cmake)
         # The scripts that make the docs' tables, on files of known figures.
         add_test(NAME harness.tables_from_known_files
-            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/harness/tables_from_known_files.py
+            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_harness/tables_from_known_files.py
                 ${CMAKE_CURRENT_BINARY_DIR}/tables)
     endif()
     if(TARGET aobest::bullet AND TARGET aobest::simbody)
@@ -245,10 +248,10 @@ endif()
 # every figure drawn from what they write).
 find_package(Boost 1.74 CONFIG)
 if(Boost_FOUND)
-    aobest_add_test_executable(aobest-bench-tests harness/statistics.cpp harness/output_file.cpp harness/plan_trace.cpp
-        harness/held_out_adoption.cpp)
+    aobest_add_test_executable(aobest-bench-tests benchmark_harness/statistics.cpp benchmark_harness/output_file.cpp
+        benchmark_harness/plan_trace.cpp benchmark_harness/held_out_adoption.cpp)
     target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
-    target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/harness")
+    target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/benchmark_harness")
     target_compile_definitions(aobest-bench-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
 if(TARGET aobest-campaign)

@@ -26,6 +26,7 @@
 // each backend's section, `contact.<backend>`, is read by that backend's own
 // reader (backends/*/settings.hpp), which refuses with the member and the file.
 
+#include "aobest/assembly/impedance.hpp"
 #include "aobest/backends/analytic/from_scene_file.hpp"
 #include "aobest/backends/bullet/settings.hpp"
 #include "aobest/backends/simbody/settings.hpp"
@@ -33,7 +34,6 @@
 #include "aobest/geometry/box.hpp"
 #include "aobest/io/json.hpp"
 #include "aobest/io/scene_file.hpp"
-#include "aobest/models/impedance.hpp"
 #include "aobest/sampling/grid_cell_map.hpp"
 
 #include <algorithm>

@@ -1,11 +1,12 @@
 # Fails when a header of aobest reaches, directly or through other headers,
 # a layer it must not depend on (docs/design.md, "Layers"):
-#   core (concepts, belief, sampling, cost, planners, models, geometry,
-#         detail, errors.hpp)        includes no io/ and no backends/;
-#   io                               includes no backends/ (it sits above
-#                                    the assembly model: a scene file fills
-#                                    a task and gives its planning problem);
-#   backends/X                       includes no other backend.
+#   generic core (concepts, planners, sampling, geometry, detail, the
+#         headers at the top of aobest/)   includes no assembly/, io/ or backends/;
+#   assembly                               includes no io/ and no backends/;
+#   io                                     includes no backends/ (it sits above
+#                                          the assembly model: a scene file fills
+#                                          a task and gives its planning problem);
+#   backends/X                             includes no other backend.
 # aobest/aobest.hpp, the umbrella header, may include anything.
 #
 #   cmake -DINCLUDE_DIR=<directory holding aobest/> -P check_layers.cmake
@@ -33,7 +34,9 @@ endfunction()
 # The layers a header of `layer` must not reach; a backend is matched by
 # its prefix "backends/".
 function(forbidden_for layer out)
-    if(layer MATCHES "^(core|parameters|concepts|belief|sampling|cost|planners|models|geometry|detail)$")
+    if(layer MATCHES "^(core|parameters|concepts|sampling|planners|geometry|detail)$")
+        set(${out} "assembly;io;backends/" PARENT_SCOPE)
+    elseif(layer STREQUAL "assembly")
         set(${out} "io;backends/" PARENT_SCOPE)
     elseif(layer STREQUAL "io")
         set(${out} "backends/" PARENT_SCOPE)

@@ -1,5 +1,5 @@
 # Fails when an example a user copies (examples/*.cpp, not the harness in
-# examples/harness/) includes anything but the library's public headers
+# examples/benchmark_harness/) includes anything but the library's public headers
 # (<aobest/...>) and standard ones: no quoted include, no harness header.
 #
 #   cmake -DEXAMPLES_DIR=<examples/> -P examples_use_public_headers.cmake

@@ -75,7 +75,7 @@ static_assert(!FeasiblePlanner<at::PlannerOf<at::PlanWithoutTiming>>);
 // A cost of the wrong sample type.
 static_assert(!CostFunction<SpringWork, at::Sample>);
 // B-EST for an assembly task is built over its planning model only
-// (models/planning_dynamics.hpp): the judged model is another type.
+// (assembly/planning_dynamics.hpp): the judged model is another type.
 template <class D>
 concept AssemblyPlannable = requires(const D& d, const AssemblyTask& task, ParticleBelief start) {
     make_best(d, task, start, std::uint64_t{1});

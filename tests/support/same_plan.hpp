@@ -1,8 +1,8 @@
 #pragma once
 // Bit-for-bit comparison of plans, for the determinism and replay tests.
 
-#include "aobest/belief/particle_belief.hpp"
-#include "aobest/sampling/set_point_ramp.hpp"
+#include "aobest/assembly/particle_belief.hpp"
+#include "aobest/assembly/set_point_ramp.hpp"
 
 #include <cstring>
 #include <vector>

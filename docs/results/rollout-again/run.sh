@@ -10,9 +10,9 @@ for line in peg-5d puzzle-5d rail-3d peg-5d-wide; do
   run $line-ao-best-bullet-nominal --line $line/ao-best --evaluation bullet-100 --set 'contact_spread={}' --threads 2
 done
 run peg-5d-ao-best-simbody-30 --line peg-5d/ao-best --evaluation simbody-100 --rollouts 30 --threads 2
-run peg-5d-ao-best-simbody-30-part2.5 --line peg-5d/ao-best --evaluation simbody-100 --rollouts 30 --set contact.part_facet_m=0.0025 --threads 2
-run peg-5d-ao-best-simbody-30-part1.25 --line peg-5d/ao-best --evaluation simbody-100 --rollouts 30 --set contact.part_facet_m=0.00125 --threads 2
-run peg-5d-ao-best-simbody-30-part2.5-env2.5 --line peg-5d/ao-best --evaluation simbody-100 --rollouts 30 --set contact.part_facet_m=0.0025 --set contact.environment_facet_m=0.0025 --threads 2
+run peg-5d-ao-best-simbody-30-part2.5 --line peg-5d/ao-best --evaluation simbody-100 --rollouts 30 --set contact.simbody.part_facet_m=0.0025 --threads 2
+run peg-5d-ao-best-simbody-30-part1.25 --line peg-5d/ao-best --evaluation simbody-100 --rollouts 30 --set contact.simbody.part_facet_m=0.00125 --threads 2
+run peg-5d-ao-best-simbody-30-part2.5-env2.5 --line peg-5d/ao-best --evaluation simbody-100 --rollouts 30 --set contact.simbody.part_facet_m=0.0025 --set contact.simbody.environment_facet_m=0.0025 --threads 2
 run rail-3d-ao-best-simbody-30 --line rail-3d/ao-best --evaluation simbody-100 --rollouts 30 --threads 2
-run rail-3d-ao-best-simbody-30-part2.5-env2.5 --line rail-3d/ao-best --evaluation simbody-100 --rollouts 30 --set contact.part_facet_m=0.0025 --set contact.environment_facet_m=0.0025 --threads 2
+run rail-3d-ao-best-simbody-30-part2.5-env2.5 --line rail-3d/ao-best --evaluation simbody-100 --rollouts 30 --set contact.simbody.part_facet_m=0.0025 --set contact.simbody.environment_facet_m=0.0025 --threads 2
 run peg-5d-ao-best-bullet-100-as-stored --line peg-5d/ao-best --evaluation bullet-100 --threads 2

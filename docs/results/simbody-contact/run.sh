@@ -28,19 +28,19 @@ for row in "$@"; do
     rail-3d-nominal-E3e7-step0.25ms|peg-5d-nominal-E3e7-step0.25ms|puzzle-5d-nominal-E3e7-step0.25ms)
                       run $row --line ${row%-nominal-E3e7-step0.25ms}/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
                         --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --set time_step_s=0.00025 \
-                        --set contact.elastic_modulus_Pa=3e7 ;;
+                        --set contact.simbody.elastic_modulus_Pa=3e7 ;;
     peg-5d-nominal-E3e7-step0.25ms-hold2) run $row --line peg-5d/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
                         --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --set time_step_s=0.00025 \
-                        --set contact.elastic_modulus_Pa=3e7 --hold 2 ;;
+                        --set contact.simbody.elastic_modulus_Pa=3e7 --hold 2 ;;
     rail-3d-nominal-E3e8-step0.1ms) run $row --line rail-3d/ao-best --evaluation simbody-100 --rollouts 1 --threads 1 \
                         --set noise.translation_sigma_m=0 --set noise.rotation_sigma_rad=0 --set time_step_s=0.0001 \
-                        --set contact.elastic_modulus_Pa=3e8 ;;
+                        --set contact.simbody.elastic_modulus_Pa=3e8 ;;
     rail-3d-step0.25ms) run $row --line rail-3d/ao-best --evaluation simbody-100 --rollouts 10 --threads 1 \
                         --set time_step_s=0.00025 ;;
     rail-3d-E3e7-step0.25ms) run $row --line rail-3d/ao-best --evaluation simbody-100 --rollouts 10 --threads 1 \
-                        --set contact.elastic_modulus_Pa=3e7 --set time_step_s=0.00025 ;;
+                        --set contact.simbody.elastic_modulus_Pa=3e7 --set time_step_s=0.00025 ;;
     peg-5d-E3e7-step0.25ms) run $row --line peg-5d/ao-best --evaluation simbody-100 --rollouts 10 --threads 1 \
-                        --set contact.elastic_modulus_Pa=3e7 --set time_step_s=0.00025 ;;
+                        --set contact.simbody.elastic_modulus_Pa=3e7 --set time_step_s=0.00025 ;;
     rail-3d-hold2|peg-5d-hold2|puzzle-5d-hold2|peg-5d-wide-hold2)
                       run $row --line ${row%-hold2}/ao-best --evaluation simbody-100 --rollouts 30 --threads 1 --hold 2 ;;
     peg-5d-hold5)     run $row --line peg-5d/ao-best --evaluation simbody-100 --rollouts 30 --threads 1 --hold 5 ;;

@@ -9,7 +9,7 @@
 // `to` is overwritten entirely: B-EST hands in the child of its last
 // expansion, not a default-made belief, so a field `propagate` leaves alone
 // keeps a stale value (the conformance of a backend checks it against a
-// belief with every field stale, tests/unit/models/assembly_dynamics.cpp).
+// belief with every field stale, tests/unit/assembly/assembly_dynamics.cpp).
 //
 // Semantic contract:
 //  - Deterministic: the same `from` and `control` give bit-identical `to` and

@@ -1,6 +1,6 @@
 #pragma once
 // The inertia of a rigid body in its principal frame at its centre of mass:
-// what a `ContactEngine` drives (concepts/contact_engine.hpp).
+// what a `ContactEngine` drives (assembly/contact_engine.hpp).
 
 #include "aobest/errors.hpp"
 #include "aobest/geometry/pose.hpp"

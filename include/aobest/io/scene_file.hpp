@@ -6,12 +6,12 @@
 // names the same field either way. A malformed or physically invalid file is
 // refused with the field, the file and line, and the value.
 
+#include "aobest/assembly/assembly_task.hpp"
+#include "aobest/assembly/impedance.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
 #include "aobest/geometry/box_overlap.hpp"
 #include "aobest/io/json.hpp"
-#include "aobest/models/assembly_task.hpp"
-#include "aobest/models/impedance.hpp"
 
 #include <algorithm>
 #include <array>

@@ -11,14 +11,14 @@
 // `planner.time_step_s`). An error the engine or the models find is placed
 // at the file and line of its field.
 
-#include "aobest/concepts/contact_engine.hpp"
+#include "aobest/assembly/assembly_problem.hpp"
+#include "aobest/assembly/contact_engine.hpp"
+#include "aobest/assembly/impedance.hpp"
+#include "aobest/assembly/planning_dynamics.hpp"
+#include "aobest/assembly/spring_work.hpp"
 #include "aobest/concepts/cost_function.hpp"
-#include "aobest/cost/spring_work.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/io/scene_file.hpp"
-#include "aobest/models/assembly_problem.hpp"
-#include "aobest/models/impedance.hpp"
-#include "aobest/models/planning_dynamics.hpp"
 
 #include <concepts>
 #include <type_traits>

@@ -15,9 +15,9 @@
 // with its control characters and backslashes escaped as JSON writes them,
 // so that a name with a newline stays on its `#` line.
 
-#include "aobest/belief/particle_belief.hpp"
+#include "aobest/assembly/particle_belief.hpp"
+#include "aobest/assembly/set_point_ramp.hpp"
 #include "aobest/errors.hpp"
-#include "aobest/sampling/set_point_ramp.hpp"
 
 #include "aobest/io/json.hpp"
 

@@ -59,7 +59,6 @@
 #include "aobest/concepts/control_sampler.hpp"
 #include "aobest/concepts/dynamics_backend.hpp"
 #include "aobest/concepts/goal_region.hpp"
-#include "aobest/thread_pool.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/planners/best_params.hpp"
 #include "aobest/planners/closest_nodes.hpp"
@@ -67,6 +66,7 @@
 #include "aobest/planners/search_tree.hpp"
 #include "aobest/planners/termination.hpp"
 #include "aobest/sampling/random.hpp"
+#include "aobest/thread_pool.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -482,7 +482,7 @@ private:
 /// B-EST over any models of the concepts, from `start`, seeded with `seed`:
 /// the factory for dynamics of one's own (examples/custom_dynamics.cpp).
 /// Assembly tasks have theirs, `make_best(dynamics, task, start, seed)`
-/// (models/assembly_planner.hpp).
+/// (assembly/assembly_planner.hpp).
 template <DynamicsBackend Dynamics, GoalRegion<typename Dynamics::belief_type> Goal,
           ControlSampler<typename Dynamics::belief_type, typename Dynamics::control_type> Sampler,
           CellMap<typename Dynamics::belief_type::projection_type> Cells>

@@ -19,7 +19,7 @@
 //
 // After a rejected candidate the tree restarts from the same root, or, when
 // the caller says so (`restart_after`), from another belief: the grasps the
-// candidate failed may join the planning grasps (belief/adopt_grasps.hpp).
+// candidate failed may join the planning grasps (assembly/adopt_grasps.hpp).
 
 #include "aobest/concepts/feasible_planner.hpp"
 #include "aobest/errors.hpp"

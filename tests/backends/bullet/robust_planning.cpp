@@ -1,4 +1,4 @@
-// plan_robust (models/robust_planning.hpp) makes the plans the benchmark
+// plan_robust (assembly/robust_planning.hpp) makes the plans the benchmark
 // harness made before it moved into the library, bit for bit: the controls'
 // hashes below were printed by aobest-bench's query code as it stood then
 // (run_query through the scene registry, on one thread) for the same scene

@@ -7,7 +7,7 @@
 // Coulomb friction at each corner below the floor, integrated in substeps.
 // It passes the conformance suite (conformance.cpp).
 
-#include <aobest/concepts/contact_engine.hpp>
+#include <aobest/assembly/contact_engine.hpp>
 #include <aobest/errors.hpp>
 #include <aobest/geometry/dof.hpp>
 #include <aobest/geometry/pose.hpp>

@@ -4,8 +4,8 @@
 // `planner.particles` grasps). The backend-only fields have their rows in
 // the backend test programs (tests/backends/*/scene_fields.cpp).
 
+#include "aobest/assembly/assembly_planner.hpp"
 #include "aobest/backends/analytic/from_scene_file.hpp"
-#include "aobest/models/assembly_planner.hpp"
 #include "support/scene_fields.hpp"
 
 #include <doctest/doctest.h>

@@ -19,7 +19,7 @@
 // Each body may take contact parameters of its own (`set_material`; models
 // `MaterialEngine`): μ, and a penalty stiffness with a damping in N s/m.
 
-#include "aobest/concepts/contact_engine.hpp"
+#include "aobest/assembly/contact_engine.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/dof.hpp"
 #include "aobest/geometry/pose.hpp"

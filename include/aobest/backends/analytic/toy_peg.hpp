@@ -15,9 +15,9 @@
 // so a plan for the nominal grasp alone (standard EST) mostly lands the peg
 // on the top face; robust plans find the hole through contact.
 
+#include "aobest/assembly/assembly_task.hpp"
+#include "aobest/assembly/impedance.hpp"
 #include "aobest/backends/analytic/planar_box_engine.hpp"
-#include "aobest/models/assembly_task.hpp"
-#include "aobest/models/impedance.hpp"
 
 
 namespace aobest::analytic {

@@ -20,7 +20,7 @@
 // Build: link `aobest::bullet` (it adds Bullet's double-precision libraries
 // and -DBT_USE_DOUBLE_PRECISION).
 
-#include "aobest/concepts/contact_engine.hpp"
+#include "aobest/assembly/contact_engine.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
 #include "aobest/geometry/convex_piece.hpp"

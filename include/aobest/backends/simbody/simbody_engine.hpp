@@ -20,7 +20,7 @@
 // Build: link `aobest::simbody`, which also puts the C++20 compatibility
 // header first on the include path (cmake/aobest-simbody.cmake).
 
-#include "aobest/concepts/contact_engine.hpp"
+#include "aobest/assembly/contact_engine.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
 #include "aobest/geometry/dof.hpp"

@@ -1,0 +1,112 @@
+#pragma once
+// ParticleGoalBall: the end-game region of the paper (Sec. V),
+// 𝒢 = { beliefs with at least a γ-fraction of the N particles in
+//       B_r = { x_o : d(x_o, x_goal) < r } },
+// with d the pose distance of geometry/pose.hpp. Models
+// `GoalRegion<ParticleGoalBall, ParticleBelief>`.
+//
+// A goal test on a moving snapshot is a trap: a cloud sweeping through the
+// ball passes and then drifts out. So the test also requires rest: the set
+// point's twist and each counted particle's twist below the rest speeds.
+// Then the plan ends with the robot at rest and the parts where they stay.
+// Removed particles count as outside (the fraction is of all N).
+
+#include "aobest/assembly/particle_belief.hpp"
+#include "aobest/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace aobest {
+
+struct GoalBallParams {
+    Pose goal;                            ///< nominal object pose at the goal
+    double radius_m = 0.001;              ///< r, > 0
+    double rotation_length_m = 0.02;      ///< converts rad into m in d(·), >= 0
+    double fraction = 1.0;                ///< γ in (0, 1]
+    double rest_speed_mps = 0.005;        ///< > 0; linear speed counted as rest
+    double rest_angular_speed_radps = 0.05;  ///< > 0; angular speed counted as rest
+    double approach_radius_m = 0.005;     ///< `near`: enough particles this close (> radius_m)
+
+    void validate() const {
+        require_finite_entries("goal.pose.position", goal.position);
+        require_finite_entries("goal.pose.orientation", goal.orientation.coeffs());
+        require_positive("goal.radius_m", radius_m);
+        require_non_negative("goal.rotation_length_m", rotation_length_m);
+        require_in_left_open("goal.fraction", fraction, 0.0, 1.0);
+        require_positive("goal.rest_speed_mps", rest_speed_mps);
+        require_positive("goal.rest_angular_speed_radps", rest_angular_speed_radps);
+        if (!(approach_radius_m >= radius_m))
+            detail::refuse("goal.approach_radius_m", detail::describe(approach_radius_m),
+                           "must be >= goal.radius_m = " + detail::describe(radius_m));
+    }
+};
+
+class ParticleGoalBall {
+public:
+    explicit ParticleGoalBall(const GoalBallParams& params) : params_(params) { params.validate(); }
+
+    /// One particle is alive, at rest and inside the ball.
+    [[nodiscard]] bool reached(const Particle& p) const {
+        return p.alive && at_rest(p.twist) && distance(p) < params_.radius_m;
+    }
+
+    /// d(x_o, x_goal) of one particle's object, alive or not (m).
+    [[nodiscard]] double distance(const Particle& p) const {
+        return pose_distance(p.pose, params_.goal, params_.rotation_length_m);
+    }
+
+    /// Within the rest speeds.
+    [[nodiscard]] bool at_rest(const Twist& t) const {
+        return t.head<3>().norm() <= params_.rest_speed_mps && t.tail<3>().norm() <= params_.rest_angular_speed_radps;
+    }
+
+    [[nodiscard]] bool contains(const ParticleBelief& belief) const {
+        if (!at_rest(belief.set_point.twist)) return false;
+        std::size_t inside = 0;
+        for (const auto& p : belief.particles) inside += reached(p) ? 1U : 0U;
+        return inside >= required(belief.particle_count());
+    }
+
+    /// Enough alive particles within the approach radius, moving or not:
+    /// stopping here may reach the goal (models `ApproachableGoal`).
+    [[nodiscard]] bool near(const ParticleBelief& belief) const {
+        std::size_t close = 0;
+        for (const auto& p : belief.particles)
+            close += p.alive && pose_distance(p.pose, params_.goal, params_.rotation_length_m) < params_.approach_radius_m
+                         ? 1U
+                         : 0U;
+        return close >= required(belief.particle_count());
+    }
+
+    /// The distance within which the required share of the particles lies
+    /// (removed particles are infinitely far): below `radius_m` the belief is
+    /// in the goal but for rest (models `GuidedGoal`).
+    [[nodiscard]] double distance(const ParticleBelief& belief) const {
+        std::vector<double> d;
+        d.reserve(belief.particle_count());
+        for (const auto& p : belief.particles)
+            d.push_back(p.alive ? pose_distance(p.pose, params_.goal, params_.rotation_length_m)
+                                : std::numeric_limits<double>::infinity());
+        if (d.empty()) return std::numeric_limits<double>::infinity();
+        const auto k = d.begin() + static_cast<std::ptrdiff_t>(required(d.size()) - 1);
+        std::nth_element(d.begin(), k, d.end());
+        return *k;
+    }
+
+    /// The least number of the N particles that must reach the ball.
+    [[nodiscard]] std::size_t required(std::size_t n) const {
+        const auto k = static_cast<std::size_t>(std::ceil(params_.fraction * static_cast<double>(n) - 1e-9));
+        return k == 0 ? 1 : k;
+    }
+
+    [[nodiscard]] const GoalBallParams& params() const noexcept { return params_; }
+
+private:
+    GoalBallParams params_;
+};
+
+}  // namespace aobest
