@@ -214,6 +214,15 @@ if(TARGET aobest-bench)
     aobest_add_expect_test(harness.held_out_ao_best EXIT 0 MATCH "held-out check passed +2 of 2 queries"
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --planner ao-best --held-out 20 --held-out-min 0.5
             --queries 2 --time 60 --max-expansions 6000 --rollouts 20)
+    # --preset: the library's named configurations as the defaults of the
+    # flags; robust brings the held-out check and its 1800 s cap, a flag
+    # beside it (--max-expansions) replaces its value; paper plans for 60 s.
+    aobest_add_expect_test(harness.preset_robust_checks_its_plans EXIT 0 MATCH "1 queries of 1\\.8e\\+03 s"
+        MATCH_2 "held-out check passed +1 of 1 queries"
+        COMMAND $<TARGET_FILE:aobest-bench> --preset robust --scene toy-peg --max-expansions 3000 --queries 1 --rollouts 0)
+    aobest_add_expect_test(harness.preset_paper_takes_its_budget EXIT 0 MATCH "1 queries of 60 s"
+        MATCH_2 "planner best, particles 10,"
+        COMMAND $<TARGET_FILE:aobest-bench> --preset paper --scene toy-peg --max-expansions 3000 --queries 1 --rollouts 0)
     # --set replaces scene-file members before the file is read: what it sets
     # is checked like the file, and errors point at the object in the file.
     aobest_add_expect_test(harness.set_is_checked_as_the_file EXIT nonzero MATCH "sampler.max_duration_s: value 0.01 must be >= sampler.min_duration_s = 0.05 \\(.*toy-peg.json:[0-9]+\\)"
