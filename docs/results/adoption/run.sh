@@ -48,6 +48,7 @@ for row in "$@"; do
       bench_row $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 200 --held-out-min 0.96 --held-out-reading as-executed ;;
     puzzle-5d-heldout200-executed-hold0.8-60k)
       bench_row $row --scene puzzle-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 200 --held-out-min 0.96 --held-out-reading as-executed ;;
+    peg-5d-preset-robust-1query)    bench_row $row --preset robust --scene peg-5d --backend bullet --queries 1 --rollouts 0 ;;
     peg-5d-heldout200-executed-hold0.8-adopt3-replay-60k)
       bench_row $row --scene peg-5d $fived60k --set planner.goal_hold_s=0.8 --held-out 200 --held-out-min 0.96 --held-out-reading as-executed \
         --held-out-adopt 3 --held-out-replay ;;

@@ -158,6 +158,16 @@ struct RobustOptions {
         }
         require_positive("options.budget.time_s", budget.time_s);
         held_out.validate();
+        if (held_out.enabled() && held_out.adopt > 0) {
+            if (nominal())
+                detail::refuse("held_out.adopt", std::to_string(held_out.adopt),
+                               "adopts failed grasps into the planning particles; est plans with the nominal "
+                               "grasp alone (use planner best or ao_best)");
+            if (held_out.adopt > particles)
+                detail::refuse("held_out.adopt", std::to_string(held_out.adopt),
+                               "cannot replace more than the " + std::to_string(particles) +
+                                   " grasps of options.particles");
+        }
         if (held_out.enabled() && aox.shortcut_trials > 0)
             detail::refuse("options.aox.shortcut_trials", std::to_string(aox.shortcut_trials),
                            "must be 0 with the held-out check (a shortcut solution would not be checked)");

@@ -61,6 +61,12 @@ TEST_CASE("options that cannot go together are refused by name") {
     options = RobustOptions::robust();
     options.held_out.min_success = 1.5;
     refused(options, "held_out.min_success");
+    options = RobustOptions::robust();
+    options.held_out.adopt = 11;
+    refused(options, "held_out.adopt: value 11 cannot replace more than the 10 grasps of options.particles");
+    options = RobustOptions::robust();
+    options.planner = PlannerKind::est;
+    refused(options, "held_out.adopt: value 3 adopts failed grasps into the planning particles; est plans");
 }
 
 TEST_CASE("plan_robust with the paper's configuration is B-EST of Algorithm 1 from the task's belief") {
