@@ -12,7 +12,6 @@
 
 #include <aobest/sampling/normal_quantile.hpp>
 
-#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>

@@ -3,7 +3,7 @@
 // problem, optionally with each candidate plan checked on held-out grasps
 // rolled out on the judged model, the grasps a rejected candidate failed
 // adopted into the next tree, and the rejected plan replayed into it
-// (docs/design.md, "Robust plans"). The paper's Algorithm 1 and 2 are the
+// (docs/design.md, "Held-out check" and the two items after it). The paper's Algorithm 1 and 2 are the
 // configurations without a check (`RobustOptions::paper()`, and with
 // `planner = ao_best`); the most robust configuration measured is
 // `RobustOptions::robust()`:
