@@ -40,16 +40,6 @@ inline const std::vector<std::pair<std::string, PlannerKind>> planner_names{
 using Evaluator = std::function<EvaluationResult(const std::vector<SetPointRamp>& controls, std::size_t rollouts,
                                                  std::uint64_t seed, EvaluationSemantics semantics)>;
 
-/// The evaluator on `dynamics` for `task`'s start distribution and goal.
-template <class Dynamics>
-EvaluationResult evaluate_controls(const Dynamics& dynamics, const AssemblyTask& task,
-                                   const std::vector<SetPointRamp>& controls, std::size_t rollouts,
-                                   std::uint64_t seed, EvaluationSemantics semantics) {
-    auto workspace = dynamics.make_workspace();
-    return evaluate_plan(dynamics, controls, task.start_distribution(), ParticleGoalBall(task.goal), rollouts, seed,
-                         workspace, semantics);
-}
-
 struct QueryOptions {
     PlannerKind planner = PlannerKind::best;
     std::size_t particles = 10;  ///< ignored by est (one nominal particle)
@@ -157,14 +147,10 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
     AssemblyTask planning = task;
     planning.planner.batch_size = options.batch_size;
     planning.planner.threads = options.threads > 0 ? options.threads : task.assembly.threads;
-    Termination stop(options.time_s, options.iterations > 0 ? options.iterations : Termination::unlimited_iterations);
+    Termination stop = PlanningBudget{.time_s = options.time_s, .max_expansions = options.iterations}.termination();
     stop.stop_when(interrupt_requested);
     if (progress) stop.on_progress(progress, 0.2);
-    const Evaluator check = options.check_with ? options.check_with : [&](const std::vector<SetPointRamp>& controls,
-                                                                          std::size_t rollouts, std::uint64_t s,
-                                                                          EvaluationSemantics reading) {
-        return evaluate_controls(dynamics, task, controls, rollouts, s, reading);
-    };
+    const Evaluator check = options.check_with ? options.check_with : Evaluator(held_out_rollouts_on(dynamics, task));
     auto result = plan_robust(dynamics, check, planning, robust_options(options), seed, stop);
 
     QueryRecord record;
@@ -190,7 +176,7 @@ QueryRecord run_query(const Dynamics& dynamics, const AssemblyTask& task, const 
         EvaluationResult evaluation =
             options.evaluate_with
                 ? options.evaluate_with(plan.controls, options.rollouts, eval_seed, options.semantics)
-                : evaluate_controls(dynamics, task, plan.controls, options.rollouts, eval_seed, options.semantics);
+                : evaluate_for_task(dynamics, task, plan.controls, options.rollouts, eval_seed, options.semantics);
         record.eval_success = evaluation.success_rate();
         record.eval_success_as_executed = evaluation.success_rate_as_executed();
         record.eval_rollouts = std::move(evaluation.records);

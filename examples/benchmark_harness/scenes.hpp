@@ -83,7 +83,7 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
     SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}, {}};
     runner.evaluate = [run_on, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
                                      std::uint64_t seed, EvaluationSemantics semantics) {
-        return evaluate_controls(*run_on, task, controls, rollouts, seed, semantics);
+        return evaluate_for_task(*run_on, task, controls, rollouts, seed, semantics);
     };
     runner.run = [plan_on, task, evaluate = runner.evaluate](QueryOptions options, std::uint64_t seed,
                                                                const ProgressLine& progress) {

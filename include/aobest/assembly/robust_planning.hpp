@@ -290,15 +290,26 @@ RobustResult<Plan<ParticleBelief, SetPointRamp>> plan_robust(const PlanningDynam
     return result;
 }
 
-/// Held-out rollouts on `judged`, the model plans are judged on, from the
-/// task's start distribution into its goal.
+/// Monte-Carlo rollouts of `controls` on `dynamics` over `rollouts` fresh
+/// grasps of the task's start distribution, into its goal: what the
+/// held-out check runs, and what an evaluation of a plan runs.
+template <ContactEngine Engine, CostFunction<ImpedanceSample> Cost>
+[[nodiscard]] EvaluationResult evaluate_for_task(const AssemblyDynamics<Engine, Cost>& dynamics,
+                                                 const AssemblyTask& task, const std::vector<SetPointRamp>& controls,
+                                                 std::size_t rollouts, std::uint64_t seed,
+                                                 EvaluationSemantics semantics) {
+    auto workspace = dynamics.make_workspace();
+    return evaluate_plan(dynamics, controls, task.start_distribution(), ParticleGoalBall(task.goal), rollouts, seed,
+                         workspace, semantics);
+}
+
+/// Held-out rollouts on `judged`, the model plans are judged on (valid
+/// while `judged` and `task` are).
 template <ContactEngine Engine, CostFunction<ImpedanceSample> Cost>
 [[nodiscard]] auto held_out_rollouts_on(const AssemblyDynamics<Engine, Cost>& judged, const AssemblyTask& task) {
     return [&judged, &task](const std::vector<SetPointRamp>& controls, std::size_t grasps, std::uint64_t seed,
                             EvaluationSemantics reading) {
-        auto workspace = judged.make_workspace();
-        return evaluate_plan(judged, controls, task.start_distribution(), ParticleGoalBall(task.goal), grasps, seed,
-                             workspace, reading);
+        return evaluate_for_task(judged, task, controls, grasps, seed, reading);
     };
 }
 
