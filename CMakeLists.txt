@@ -29,18 +29,33 @@ target_include_directories(aobest_core INTERFACE
 target_compile_features(aobest_core INTERFACE cxx_std_20)
 target_link_libraries(aobest_core INTERFACE Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)
 
+# aobest::meshes: mesh files as CAD exports them (STL, PLY, OBJ, glTF, ...),
+# read with Assimp (libassimp-dev), and their convex pieces
+# (io/mesh_file.hpp, io/mesh_pieces.hpp). Only when Assimp is found.
+include(cmake/aobest-meshes.cmake)
+aobest_find_meshes()
+if(AOBEST_MESHES_FOUND)
+    add_library(aobest_meshes INTERFACE)
+    add_library(aobest::meshes ALIAS aobest_meshes)
+    set_target_properties(aobest_meshes PROPERTIES EXPORT_NAME meshes)
+    target_link_libraries(aobest_meshes INTERFACE aobest_core assimp::assimp)
+else()
+    message(STATUS "aobest: no aobest::meshes (needs libassimp-dev)")
+endif()
+
 # aobest::bullet: the Bullet backend, over Debian's double-precision Bullet
-# (pkg-config module bullet-float64) and tinyobjloader. Only when both are found.
+# (pkg-config module bullet-float64), with aobest::meshes for the mesh files
+# of its scenes. Only when both are found.
 if(AOBEST_WITH_BULLET)
     include(cmake/aobest-bullet.cmake)
     aobest_find_bullet()
-    if(AOBEST_BULLET_FOUND)
+    if(AOBEST_BULLET_FOUND AND TARGET aobest_meshes)
         add_library(aobest_bullet INTERFACE)
         add_library(aobest::bullet ALIAS aobest_bullet)
         set_target_properties(aobest_bullet PROPERTIES EXPORT_NAME bullet)
-        target_link_libraries(aobest_bullet INTERFACE aobest_core PkgConfig::AOBEST_BULLET tinyobjloader::tinyobjloader)
+        target_link_libraries(aobest_bullet INTERFACE aobest_meshes PkgConfig::AOBEST_BULLET)
     else()
-        message(STATUS "aobest: no aobest::bullet (needs libbullet-dev and libtinyobjloader-dev)")
+        message(STATUS "aobest: no aobest::bullet (needs libbullet-dev and libassimp-dev)")
     endif()
 endif()
 

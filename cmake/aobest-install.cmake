@@ -30,6 +30,7 @@ function(aobest_install_component name)
         "${PROJECT_SOURCE_DIR}/cmake/aobest-${name}-config.cmake"
         DESTINATION "${AOBEST_CMAKE_INSTALL_DIR}")
 endfunction()
+aobest_install_component(meshes)
 aobest_install_component(bullet)
 aobest_install_component(simbody)
 

@@ -3,7 +3,7 @@
 # apt-get (as root, or through sudo). Does nothing when all are there.
 set -euo pipefail
 
-packages=(cmake g++ make pkg-config libeigen3-dev doctest-dev libbullet-dev libtinyobjloader-dev libsimbody-dev
+packages=(cmake g++ make pkg-config libeigen3-dev doctest-dev libbullet-dev libassimp-dev libsimbody-dev
           libboost-dev libcli11-dev nlohmann-json3-dev libopenmpi-dev openmpi-bin zlib1g-dev python3-matplotlib
           libjs-three chromium)
 

@@ -4,11 +4,16 @@
 # Every executable goes to build/examples/.
 
 # A target over aobest::core and each physics backend that was found
-# (AOBEST_BENCH_WITH_<BACKEND> tells the sources which), warnings on.
+# and of aobest::meshes (AOBEST_BENCH_WITH_<BACKEND> / _MESHES tell the
+# sources which), warnings on.
 function(aobest_use_library target)
     target_link_libraries(${target} PRIVATE aobest::core)
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
         target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+    endif()
+    if(TARGET aobest::meshes)
+        target_link_libraries(${target} PRIVATE aobest::meshes)
+        target_compile_definitions(${target} PRIVATE AOBEST_BENCH_WITH_MESHES)
     endif()
     if(TARGET aobest::bullet)
         target_link_libraries(${target} PRIVATE aobest::bullet)

@@ -35,6 +35,7 @@ endfunction()
 
 aobest_add_test_executable(aobest-unit-tests
     unit/geometry/pose.cpp
+    unit/geometry/convex_decomposition.cpp
     unit/sampling/random.cpp
     unit/sampling/grid_cell_map.cpp
     unit/sampling/normal_quantile.cpp
@@ -79,6 +80,13 @@ set_tests_properties(static.concept_checks PROPERTIES RESOURCE_LOCK build_tree)
 aobest_add_test_executable(aobest-analytic-tests
     backends/analytic/conformance.cpp
     backends/analytic/toy_peg.cpp)
+
+# Mesh files (aobest::meshes, over Assimp): reading and convex pieces.
+if(TARGET aobest::meshes)
+    aobest_add_test_executable(aobest-mesh-tests unit/io/mesh_file.cpp unit/io/mesh_pieces.cpp)
+    target_link_libraries(aobest-mesh-tests PRIVATE aobest::meshes)
+    target_compile_definitions(aobest-mesh-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+endif()
 
 if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp

@@ -14,8 +14,8 @@
 
 #include <aobest/io/scene_file.hpp>
 #include <aobest/io/trajectory_export.hpp>
-#ifdef AOBEST_BENCH_WITH_BULLET
-#include <tiny_obj_loader.h>
+#ifdef AOBEST_BENCH_WITH_MESHES
+#include <aobest/io/mesh_file.hpp>
 #endif
 
 #include <algorithm>
@@ -115,27 +115,27 @@ inline void require_inlinable(const std::string& script, const std::string& path
                      {"pose", pose_json(box.pose)}}}};
 }
 
-// A mesh as the file has its faces (triangulated), scaled and placed.
+// A mesh as the file has its faces (its closed surfaces, triangulated), scaled and placed.
 [[nodiscard]] inline Json mesh_json([[maybe_unused]] const MeshRef& mesh, const std::string& flag) {
-#ifdef AOBEST_BENCH_WITH_BULLET
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(mesh.path, config))
-        throw UsageError(flag + ": cannot read the mesh '" + mesh.path + "' of " + mesh.field);
-    const auto& v = reader.GetAttrib().vertices;
+#ifdef AOBEST_BENCH_WITH_MESHES
     Json positions = Json::array();
-    for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
-        const Vector3 p = mesh.pose.position + mesh.pose.orientation * (mesh.scale * Vector3(v[i], v[i + 1], v[i + 2]));
-        positions.insert(positions.end(), {p.x(), p.y(), p.z()});
-    }
     Json triangles = Json::array();
-    for (const auto& shape : reader.GetShapes())
-        for (const auto& index : shape.mesh.indices) triangles.push_back(index.vertex_index);
+    try {
+        for (const MeshObject& object : read_mesh_file(mesh)) {
+            const auto first = static_cast<int>(positions.size() / 3);
+            for (const Vector3& v : object.mesh.vertices) {
+                const Vector3 p = mesh.pose.position + mesh.pose.orientation * v;
+                positions.insert(positions.end(), {p.x(), p.y(), p.z()});
+            }
+            for (const auto& t : object.mesh.triangles)
+                for (const int v : t) triangles.push_back(first + v);
+        }
+    } catch (const InvalidInput& e) {
+        throw UsageError(flag + ": " + e.what());
+    }
     return {{"mesh", {{"positions_m", std::move(positions)}, {"triangles", std::move(triangles)}}}};
 #else
-    throw UsageError(flag + ": " + mesh.field + " is a mesh, which this build (without Bullet) cannot read");
+    throw UsageError(flag + ": " + mesh.field + " is a mesh, which this build (without Assimp) cannot read");
 #endif
 }
 

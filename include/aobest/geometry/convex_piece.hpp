@@ -1,8 +1,7 @@
 #pragma once
 // ConvexPiece: one convex piece of a part or of the environment, as the
 // points whose convex hull it is, in the piece's frame placed at `pose`.
-// Concave CAD parts enter as several pieces (one per object of a
-// decomposed mesh file, see backends/bullet/obj_mesh.hpp).
+// A concave CAD part enters as several pieces (io/mesh_pieces.hpp cuts it).
 
 #include "aobest/geometry/pose.hpp"
 

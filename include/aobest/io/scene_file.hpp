@@ -40,12 +40,22 @@ struct ContactSettings {
     std::map<std::string, json::Value> sections;
 };
 
-/// A mesh file placed in the part's or the environment's frame; its pieces
-/// are read by the backend that uses them (see backends/bullet/obj_mesh.hpp).
+/// What becomes of a mesh object that is not convex (io/mesh_pieces.hpp):
+/// it is cut into exact convex pieces, or the scene is refused with its
+/// concavity. Never its convex hull, which would fill a notch or a hole.
+enum class ConcavePolicy { decompose, refuse };
+
+[[nodiscard]] constexpr std::string_view to_string(ConcavePolicy policy) noexcept {
+    return policy == ConcavePolicy::decompose ? "decompose" : "refuse";
+}
+
+/// A mesh file placed in the part's or the environment's frame; read by the
+/// backend that uses it (io/mesh_file.hpp, io/mesh_pieces.hpp).
 struct MeshRef {
     std::string path;    ///< resolved against the scene file's directory
     double scale = 1.0;  ///< file units to metres (0.001 for millimetres), > 0
     Pose pose;
+    ConcavePolicy concave = ConcavePolicy::decompose;
     std::string field;   ///< where it was given, e.g. "part.meshes[0]", for errors
 };
 
@@ -287,6 +297,8 @@ inline std::vector<MeshRef> read_meshes(ObjectReader& parent, const std::string&
         mesh.number("scale", m.scale);
         if (!(m.scale > 0.0) || !std::isfinite(m.scale)) mesh.fail(mesh.field("scale"), *mesh.get("scale"), "must be > 0");
         mesh.pose(m.pose);
+        mesh.choice("concave", m.concave, std::array{ConcavePolicy::decompose, ConcavePolicy::refuse},
+                    "must be \"decompose\" or \"refuse\"");
         mesh.finish();
         meshes.push_back(std::move(m));
     }

@@ -1,13 +1,11 @@
-// Mesh files in scenes: Peg-3D built from OBJ pieces behaves as the box scene.
+// Mesh files in scenes: Peg-3D built from OBJ pieces behaves as the box scene;
+// STL parts and fixtures, concave ones cut into pieces, behave as drawn.
 #include "aobest/aobest.hpp"
 #include "aobest/backends/bullet/from_scene_file.hpp"
 #include "aobest/io/scene_file.hpp"
 
 #include <doctest/doctest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 using namespace aobest;
@@ -34,12 +32,6 @@ Particle lowered(const SceneFile& file, double x) {
         std::swap(belief, next);
     }
     return belief.particles[0];
-}
-
-std::string write_temp(const std::string& name, const std::string& text) {
-    const auto path = std::filesystem::temp_directory_path() / name;
-    std::ofstream(path) << text;
-    return path.string();
 }
 
 }  // namespace
@@ -77,25 +69,38 @@ TEST_CASE("the mesh peg rests on the top face and enters the hole as the box peg
     CHECK(goal.reached(lowered(boxes, 0.0)));
 }
 
-TEST_CASE("mesh files that cannot be used are refused with the field and the file") {
-    const std::string missing = "/nonexistent/part.obj";
-    try {
-        (void)read_obj_pieces(missing, 0.001, Pose{}, "part.meshes[0]");
-        FAIL("no error");
-    } catch (const InvalidInput& e) {
-        CHECK(e.field() == "part.meshes[0].path");
-        CHECK(std::string(e.what()).find(missing) != std::string::npos);
-    }
-    const std::string flat = write_temp("aobest-flat.obj", "o sheet\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-    bullet::BulletScene scene = bullet::scene_from(shipped("peg-3d"));
-    scene.object_pieces = read_obj_pieces(flat, 0.01, Pose{}, "part.meshes[0]");
-    CHECK_THROWS_WITH_AS(bullet::BulletEngine{scene}, doctest::Contains("are flat: a convex piece must span a volume"),
-                         InvalidInput);
-    const std::string triangle = write_temp("aobest-triangle.obj", "o tri\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    CHECK_THROWS_WITH_AS((void)read_obj_pieces(triangle, 1.0, Pose{}, "environment.meshes[1]"),
-                         doctest::Contains("object \"tri\" has 3 vertices"), InvalidInput);
-    CHECK_THROWS_WITH_AS((void)read_obj_pieces(triangle, 0.0, Pose{}, "environment.meshes[1]"),
-                         doctest::Contains("environment.meshes[1].scale"), InvalidInput);
-    std::filesystem::remove(flat);
-    std::filesystem::remove(triangle);
+TEST_CASE("the L part's notch stays empty: a post in it touches nothing, the same post in an arm overlaps") {
+    bullet::BulletScene scene = bullet::scene_from(shipped("l-pocket-3d"));
+    REQUIRE(scene.object_pieces.size() == 2);
+    // The notch's middle, in the part frame (the L's centroid is 5/3 mm off its corner).
+    const Vector3 notch(0.005 + 0.005 / 3.0, 0.005 + 0.005 / 3.0, 0.0);
+    scene.environment = {{Pose{notch, Eigen::Quaterniond::Identity()}, Vector3(0.002, 0.002, 0.01)}};
+    scene.environment_pieces.clear();
+    const bullet::BulletEngine engine(scene);
+    auto world = engine.make_world(1);
+    world.set_enabled(0, true);
+    world.reset_body(0, Pose{}, Twist::Zero());
+    CHECK(world.penetration_depth(0) == 0.0);
+    world.reset_body(0, Pose{Vector3(0.01, 0.0, 0.0), Eigen::Quaterniond::Identity()}, Twist::Zero());
+    CHECK(world.penetration_depth(0) > 1e-5);
+}
+
+TEST_CASE("the round STL peg enters the round STL hole and reaches the goal; beside it, it rests on the top face") {
+    const SceneFile round = shipped("round-peg-3d");
+    const bullet::BulletScene scene = bullet::scene_from(round);
+    CHECK(scene.object_pieces.size() == 1);
+    CHECK(scene.environment_pieces.size() > 4);
+    const ParticleGoalBall goal(round.task.goal);
+    CHECK(goal.reached(lowered(round, 0.0)));
+    const Particle beside = lowered(round, 0.02);
+    REQUIRE(beside.alive);
+    CHECK(beside.pose.position.z() == doctest::Approx(0.025).epsilon(0.004));
+}
+
+TEST_CASE("a mesh piece thinner than the collision margin is refused with the member and the file") {
+    SceneFile file = shipped("peg-3d-mesh");
+    file.contact.sections["bullet"] = json::parse(R"({"margin_m": 0.009})");
+    const std::string expected = "part.meshes[0].path: value \"" + file.part_meshes[0].path +
+                                 "\" convex piece 1 of 1 is thinner than twice the collision margin";
+    CHECK_THROWS_WITH_AS((void)bullet::scene_from(file), doctest::Contains(expected.c_str()), InvalidInput);
 }
