@@ -20,6 +20,8 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 int main(int argc, char** argv) try {
     if (argc < 2) {
@@ -32,8 +34,15 @@ int main(int argc, char** argv) try {
 
     // The model plans are judged on (the file's step) and the one the
     // planner integrates (planner.time_step_s, with the planning margins).
-    const auto problem = aobest::make_problem(file, [](const aobest::SceneFile& f) {
-        return aobest::bullet::BulletEngine(aobest::bullet::scene_from(f));
+    // Concave mesh objects are cut into convex pieces: say so, once.
+    bool cuts_said = false;
+    const auto problem = aobest::make_problem(file, [&](const aobest::SceneFile& f) {
+        std::vector<aobest::MeshDecompositionReport> cuts;
+        aobest::bullet::BulletScene scene = aobest::bullet::scene_from(f, &cuts);
+        for (const auto& cut : cuts)
+            if (!cuts_said) std::fprintf(stderr, "%s\n", cut.sentence().c_str());
+        cuts_said = true;
+        return aobest::bullet::BulletEngine(std::move(scene));
     });
 
     // AO-B-EST over N grasps drawn from the uncertainty (the paper's

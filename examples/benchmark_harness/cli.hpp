@@ -17,7 +17,9 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -204,6 +206,16 @@ int guarded_main(const char* program, Body&& body) {
         std::fprintf(stderr, "%s: %s\n", program, e.what());
     }
     return 2;
+}
+
+/// Prints `line` to standard error the first time this process is given it:
+/// a scene is converted once per model, and again for every query of a
+/// campaign, but a note about it is news once.
+inline void say_once(const std::string& line) {
+    static std::mutex guard;
+    static std::set<std::string> said;
+    const std::lock_guard lock(guard);
+    if (said.insert(line).second) std::fprintf(stderr, "%s\n", line.c_str());
 }
 
 }  // namespace aobest::bench

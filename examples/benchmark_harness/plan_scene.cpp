@@ -39,7 +39,7 @@ int run(int argc, char** argv) {
     std::string html;
     std::size_t fresh = 50;
     app.add_option("SCENE.json", path, "the scene file (docs/scene-files.md)")->required();
-    app.add_option("--backend", backend, "physics backend (default: analytic for a 3-DoF scene, else bullet)")
+    app.add_option("--backend", backend, "physics backend (default: analytic for a 3-DoF scene of boxes, else bullet)")
         ->type_name("B");
     add_choice(app, "--planner", options.planner, planner_names, "est = one nominal particle");
     app.add_option("--time", time_s,
@@ -65,7 +65,10 @@ int run(int argc, char** argv) {
     levers.apply_to(options);
 
     const SceneFile file = load_scene_file(path);
-    if (backend.empty()) backend = file.task.dof == DofProjection::planar3 ? "analytic" : "bullet";
+    if (backend.empty()) {
+        const bool boxes_only = file.part_meshes.empty() && file.environment_meshes.empty();
+        backend = file.task.dof == DofProjection::planar3 && boxes_only ? "analytic" : "bullet";
+    }
     const auto runner = scene_file_runner(path, backend, on_threads(threads));
     if (!runner) throw UsageError("--backend: value '" + backend + "' is not a backend of this build");
     const std::string planner(to_string(options.planner));

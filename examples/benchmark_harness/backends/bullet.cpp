@@ -18,8 +18,12 @@ bench::Backend bullet_backend() {
     bench::Backend backend{"bullet", [](const SceneFile& f) { (void)bullet::read_settings(f); }, {},
                            /*runs_shipped_scenes=*/true};
 #ifdef AOBEST_BENCH_WITH_BULLET
-    backend.make =
-        bench::runner_of<bullet::BulletEngine>("bullet", [](const SceneFile& f) { return bullet::scene_from(f); });
+    backend.make = bench::runner_of<bullet::BulletEngine>("bullet", [](const SceneFile& f) {
+        std::vector<MeshDecompositionReport> cuts;
+        bullet::BulletScene scene = bullet::scene_from(f, &cuts);
+        for (const auto& cut : cuts) bench::say_once(cut.sentence());
+        return scene;
+    });
 #endif
     return backend;
 }
