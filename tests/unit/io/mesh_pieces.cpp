@@ -5,6 +5,9 @@
 
 #include <doctest/doctest.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -95,6 +98,35 @@ TEST_CASE("\"concave\": \"refuse\" refuses the L with its concavity, naming the 
         CHECK(what.find("object \"object 1\" is not convex") != std::string::npos);
         CHECK(what.find("lies 10 mm outside the plane of its face") != std::string::npos);
     }
+}
+
+namespace {
+
+// The thinnest extent of a piece: its spread along its points' least principal axis.
+double thickness(const std::vector<Vector3>& piece) {
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    Vector3 mean = Vector3::Zero();
+    for (const Vector3& v : piece) mean += v / static_cast<double>(piece.size());
+    for (const Vector3& v : piece) scatter += (v - mean) * (v - mean).transpose();
+    const Vector3 axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+    double lo = 1e300, hi = -1e300;
+    for (const Vector3& v : piece) {
+        lo = std::min(lo, axis.dot(v));
+        hi = std::max(hi, axis.dot(v));
+    }
+    return hi - lo;
+}
+
+}  // namespace
+
+TEST_CASE("the round hole's block is cut into fat sectors, none thinner than 10 mm, not wedges") {
+    MeshRef ref;
+    ref.path = meshes + "round-hole-block.stl";
+    ref.scale = 0.001;
+    ref.field = "environment.meshes[0]";
+    const MeshPieces read = convex_pieces_of(ref);
+    CHECK(read.pieces.size() == 33);
+    for (const ConvexPiece& piece : read.pieces) CHECK(thickness(piece.vertices) > 0.0099);  // the floor is 10 mm
 }
 
 TEST_CASE("the shipped concave meshes' kept pieces are current") {
