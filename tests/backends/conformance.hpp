@@ -222,6 +222,82 @@ TEST_CASE_TEMPLATE_DEFINE("backend conformance", Fixture, aobest_conformance) {
         }
     }
 
+    if constexpr (ContactReportingEngine<typename Fixture::engine_type>) {
+        SUBCASE("a pressed peg reports its contact with the floor, up, at the pressing force; one apart, none") {
+            constexpr double press_N = 10.0;
+            const auto engine = Fixture::engine(0.0);
+            auto world = engine.make_world(2);
+            auto unasked = engine.make_world(2);  // the same run, never asked for contacts
+            const Pose resting{Vector3(0.0, 0.0, peg_half_length), Eigen::Quaterniond::Identity()};
+            const Pose apart{Vector3(0.0, 0.0, peg_half_length + 0.02), Eigen::Quaterniond::Identity()};
+            Wrench press = Wrench::Zero();
+            press[2] = -press_N;
+            std::vector<ContactPoint> points;
+            for (auto* w : {&world, &unasked}) {
+                w->set_enabled(0, true);
+                w->set_enabled(1, true);
+                w->reset_body(0, resting, Twist::Zero());
+                w->reset_body(1, apart, Twist::Zero());
+            }
+            for (int k = 0; k < 400; ++k) {  // 0.4 s: the press settles
+                for (auto* w : {&world, &unasked}) {
+                    w->apply_wrench(0, press);
+                    w->step();
+                }
+                world.contacts(0, points);
+                world.contacts(1, points);
+            }
+            CHECK(world.body_pose(0).position == unasked.body_pose(0).position);
+            CHECK(world.body_pose(0).orientation.coeffs() == unasked.body_pose(0).orientation.coeffs());
+            CHECK(world.body_twist(0) == unasked.body_twist(0));
+
+            world.contacts(0, points);
+            REQUIRE(!points.empty());
+            double total_N = 0.0;
+            for (const ContactPoint& c : points) {
+                CHECK(c.normal.dot(Vector3::UnitZ()) > 0.99);
+                CHECK(std::abs(c.position_m.z()) < 1e-3);  // on the floor's top face
+                CHECK(std::abs(c.position_m.x()) < 0.006);  // under the 10 x 10 mm peg
+                CHECK(std::abs(c.position_m.y()) < 0.006);
+                CHECK(c.normal_force_N >= 0.0);
+                CHECK(c.depth_m >= 0.0);
+                total_N += c.normal_force_N;
+            }
+            MESSAGE(points.size(), " contact points carrying ", total_N, " N against a press of ", press_N, " N");
+            CHECK(total_N == doctest::Approx(press_N).epsilon(0.05));
+            world.contacts(1, points);
+            CHECK(points.empty());
+            world.set_enabled(0, false);
+            world.contacts(0, points);
+            CHECK(points.empty());
+        }
+
+        SUBCASE("tracing contacts changes no bit of a segment and keeps them at the steps asked for") {
+            const auto dyn = dynamics<Fixture>(0.0);
+            // The set point 10 mm into the floor: the impedance presses the peg on it.
+            SetPoint below;
+            below.pose.position.z() = peg_half_length - 0.01;
+            const ParticleBelief from =
+                one_particle({Vector3(0.0, 0.0, peg_half_length), Eigen::Quaterniond::Identity()}, below);
+            const SetPointRamp hold{Twist::Zero(), 0.1};
+            auto plain = dyn.make_workspace();
+            auto traced = dyn.make_workspace();
+            traced.trace_contacts_at({0, 50, 100});
+            ParticleBelief a, b;
+            const SegmentOutcome oa = dyn.propagate(from, hold, a, plain);
+            const SegmentOutcome ob = dyn.propagate(from, hold, b, traced);
+            CHECK(bitwise_equal(a, b));
+            CHECK(oa.cost == ob.cost);
+            REQUIRE(a.particles[0].alive);
+            CHECK(!traced.traced_contacts(0, 1).empty());
+            CHECK(!traced.traced_contacts(0, 2).empty());
+            for (const ContactPoint& c : traced.traced_contacts(0, 2)) CHECK(c.normal.dot(Vector3::UnitZ()) > 0.99);
+            CHECK_THROWS_WITH_AS(traced.trace_contacts_at({0, 50, 50}),
+                                 "aobest: contact_steps[2]: value 50 must be greater than the step before it, 50",
+                                 InvalidInput);
+        }
+    }
+
     SUBCASE("locked DoFs stay exactly where they started") {
         const auto dyn = dynamics<Fixture>(-1.0);
         SetPoint sp;

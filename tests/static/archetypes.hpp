@@ -106,6 +106,21 @@ struct World {
     [[nodiscard]] double penetration_depth(std::size_t) const { return 0.0; }
 };
 
+/// A world that reports its bodies' contact points (ContactReportingEngine).
+struct WorldWithContacts : World {
+    void contacts(std::size_t, std::vector<ContactPoint>& out) const { out.clear(); }
+};
+
+/// Contacts returned by value: the refinement fills the caller's storage instead.
+struct WorldReturningContacts : World {
+    [[nodiscard]] std::vector<ContactPoint> contacts(std::size_t) const { return {}; }
+};
+
+/// Contacts that only a mutable world reports: the refinement is a query.
+struct WorldWithMutatingContacts : World {
+    void contacts(std::size_t, std::vector<ContactPoint>& out) { out.clear(); }
+};
+
 /// A world that cannot be moved into the model's vector of worlds.
 struct ImmovableWorld : World {
     ImmovableWorld() = default;
@@ -119,6 +134,11 @@ struct WorldWithoutStep {
     void apply_wrench(std::size_t, const Wrench&) {}
     void set_enabled(std::size_t, bool) {}
     [[nodiscard]] double penetration_depth(std::size_t) const { return 0.0; }
+};
+
+/// Contacts without the rest of a world: not an engine's at all.
+struct ContactsWithoutStep : WorldWithoutStep {
+    void contacts(std::size_t, std::vector<ContactPoint>& out) const { out.clear(); }
 };
 
 template <class W>

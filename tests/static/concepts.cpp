@@ -44,6 +44,13 @@ static_assert(!SpreadBelief<at::Belief>);
 static_assert(!SpreadCellMap<at::Cells, at::Belief::projection_type>);
 static_assert(MaterialEngine<analytic::PlanarBoxEngine>);
 static_assert(!MaterialEngine<at::EngineOf<at::World>>);
+static_assert(ContactReportingEngine<analytic::PlanarBoxEngine>);
+static_assert(ContactReportingEngine<at::EngineOf<at::WorldWithContacts>>);
+static_assert(!ContactReportingEngine<at::EngineOf<at::World>>);
+static_assert(!ContactReportingEngine<at::EngineOf<at::WorldReturningContacts>>);
+static_assert(!ContactReportingEngine<at::EngineOf<at::WorldWithMutatingContacts>>);
+// The refinement asks for more than ContactEngine, never less.
+static_assert(!ContactReportingEngine<at::EngineOf<at::ContactsWithoutStep>>);
 
 // Archetypes that model the concepts.
 static_assert(Belief<at::Belief>);

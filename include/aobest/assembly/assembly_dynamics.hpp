@@ -127,6 +127,27 @@ public:
         /// for step k = 0 … steps of particle i; empty unless tracing.
         [[nodiscard]] const std::vector<StepTrace>& trace() const noexcept { return trace_; }
 
+        /// Keep each particle's contact points (an engine that models
+        /// `ContactReportingEngine`; none otherwise) at these steps of every
+        /// segment from now on: k in 0 … steps, ascending; empty: none. The
+        /// contacts are those the world reports at step k before it steps
+        /// (after a segment's reset, at k = 0, an engine that reports the last
+        /// step's contacts has none). Asking changes no result.
+        void trace_contacts_at(std::vector<std::size_t> steps) {
+            for (std::size_t j = 1; j < steps.size(); ++j)
+                if (!(steps[j] > steps[j - 1]))
+                    detail::refuse("contact_steps[" + std::to_string(j) + "]", std::to_string(steps[j]),
+                                   "must be greater than the step before it, " + std::to_string(steps[j - 1]));
+            contact_steps_ = std::move(steps);
+            contact_trace_.clear();
+        }
+        /// The last segment's contact points of particle i at the j-th step
+        /// given to `trace_contacts_at` (empty where the segment had fewer
+        /// steps, or the particle was out).
+        [[nodiscard]] const std::vector<ContactPoint>& traced_contacts(std::size_t i, std::size_t j) const {
+            return contact_trace_[i * contact_steps_.size() + j];
+        }
+
     private:
         friend class AssemblyDynamics;
         template <class F>
@@ -149,6 +170,8 @@ public:
         std::vector<WrenchPeak> peaks_;        // per particle, while as executed
         bool tracing_ = false;
         std::vector<StepTrace> trace_;         // particle-major, steps + 1 per particle, while tracing
+        std::vector<std::size_t> contact_steps_;  // the steps whose contacts are kept
+        std::vector<std::vector<ContactPoint>> contact_trace_;  // particle-major, one per kept step
         // The last traits table checked: a tree shares one, so it is checked once.
         std::shared_ptr<const std::vector<ParticleTraits>> checked_traits_;
     };
@@ -210,6 +233,10 @@ public:
             ws.checked_traits_ = from.traits;
         }
         to = from;
+        if (!ws.contact_steps_.empty()) {
+            ws.contact_trace_.resize(n * ws.contact_steps_.size());
+            for (auto& points : ws.contact_trace_) points.clear();
+        }
         ramp_set_points(from.set_point, control, steps, engine_.time_step(), ws.set_points_);
         SegmentOutcome outcome;
         for (const SetPoint& sp : ws.set_points_) outcome.in_bounds = outcome.in_bounds && params_.bounds.contains(sp.pose);
@@ -378,7 +405,15 @@ private:
             world.reset_body(body, to.particles[i].pose, to.particles[i].twist);
         }
         double chunk_cost = 0.0;
+        [[maybe_unused]] std::size_t next_contact_step = 0;  // into ws.contact_steps_
         for (std::size_t k = 0; k <= steps; ++k) {
+            if constexpr (ContactReportingEngine<Engine>)
+                if (next_contact_step < ws.contact_steps_.size() && ws.contact_steps_[next_contact_step] == k) {
+                    for (std::size_t i = first; i < last; ++i)
+                        if (to.particles[i].alive)
+                            world.contacts(i - first, ws.contact_trace_[i * ws.contact_steps_.size() + next_contact_step]);
+                    ++next_contact_step;
+                }
             bool any_alive = false;
             std::size_t removed = 0;
             double rate_sum = 0.0;

@@ -37,6 +37,7 @@
 #include <concepts>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace aobest {
 
@@ -67,6 +68,45 @@ concept MaterialEngine =
                                  const ContactMaterial& material, const std::string& field) {
         { world.set_material(body, material) } -> std::same_as<void>;
         { engine.check_material(material, field) } -> std::same_as<void>;
+    };
+
+/// One point where a body touches the environment, as the engine reports it
+/// (`ContactReportingEngine`). World frame, metres.
+struct ContactPoint {
+    Vector3 position_m = Vector3::Zero();
+    Vector3 normal = Vector3::UnitZ();  ///< unit, from the environment into the body: the way it pushes the body
+    double normal_force_N = 0.0;        ///< >= 0, along `normal`
+    double depth_m = 0.0;               ///< overlap there (or the compliant layer's compression), >= 0
+};
+
+/// Refinement for looking at contact (the plan page draws it; planning
+/// never asks): `world.contacts(k, out)` replaces `out` with body k's
+/// current contact points with the environment.
+///
+/// Semantic contract:
+///  - "Current" is the engine's own: the contacts the last `step()` acted on
+///    (Bullet: its manifolds, found at the step's start pose, and the
+///    impulse its solver applied over the step divided by the step), or
+///    those of the body's state as it is now (a compliant or penalty
+///    contact: its force at the current pose and twist). After
+///    `reset_body(k, …)`, an engine of the first kind reports none until
+///    the next step.
+///  - Only points where the body touches the environment in the engine's
+///    sense (overlapping, or carrying a force); none when it is apart from
+///    the environment, and none for a disabled body.
+///  - A query: the simulation that follows is bit for bit the same whether
+///    or not, and how often, contacts were asked for. The order of the
+///    points is deterministic; how many there are per touching pair is the
+///    engine's (Bullet: up to 4 per manifold; Simbody: one resultant per
+///    pair of surfaces, at its centre of pressure; the analytic engine: one
+///    per penetrating corner).
+///  - `out`'s storage is reused: the call allocates only when a body has
+///    more points than `out` ever held.
+template <class E>
+concept ContactReportingEngine =
+    ContactEngine<E> &&
+    requires(const typename E::world_type& world, std::size_t body, std::vector<ContactPoint>& out) {
+        { world.contacts(body, out) } -> std::same_as<void>;
     };
 
 }  // namespace aobest

@@ -7,6 +7,7 @@ namespace {
 using aobest::bullet::BulletEngine;
 
 static_assert(aobest::ContactEngine<BulletEngine>);
+static_assert(aobest::ContactReportingEngine<BulletEngine>);
 static_assert(aobest::DynamicsBackend<aobest::AssemblyDynamics<BulletEngine>>);
 static_assert(aobest::MaterialEngine<BulletEngine>);
 

@@ -7,6 +7,7 @@ namespace {
 using aobest::simbody::SimbodyEngine;
 
 static_assert(aobest::ContactEngine<SimbodyEngine>);
+static_assert(aobest::ContactReportingEngine<SimbodyEngine>);
 static_assert(aobest::DynamicsBackend<aobest::AssemblyDynamics<SimbodyEngine>>);
 // Every body takes the scene's contact: no model uncertainty in Simbody.
 static_assert(!aobest::MaterialEngine<SimbodyEngine>);

@@ -18,6 +18,8 @@
 // Everything is fixed-step and branch-deterministic: same inputs, same bits.
 // Each body may take contact parameters of its own (`set_material`; models
 // `MaterialEngine`): μ, and a penalty stiffness with a damping in N s/m.
+// `contacts(k, out)` reports the penetrating corners (models
+// `ContactReportingEngine`).
 
 #include "aobest/assembly/contact_engine.hpp"
 #include "aobest/errors.hpp"
@@ -148,6 +150,20 @@ public:
         return deepest;
     }
 
+    /// Body k's contacts at its current state (models
+    /// `ContactReportingEngine`): each penetrating corner with its exit
+    /// normal and the penalty's normal force there, in the body's plane.
+    void contacts(std::size_t k, std::vector<ContactPoint>& out) const {
+        out.clear();
+        const Body& b = bodies_[k];
+        if (!b.enabled) return;
+        for_each_contact(b, [&](const Contact& c) {
+            const Vector2 r(c.point.x() - b.x, c.point.y() - b.z);
+            out.push_back({Vector3(c.point.x(), b.y, c.point.y()), Vector3(c.normal.x(), 0.0, c.normal.y()),
+                           normal_force(b, c, r, point_velocity(b, r)), c.depth});
+        });
+    }
+
 private:
     struct Body {
         double x = 0, y = 0, z = 0, theta = 0;
@@ -221,6 +237,25 @@ private:
         }
     }
 
+    // Velocity of the body's material point at arm r from its centre: v + ω ŷ × r.
+    static Vector2 point_velocity(const Body& b, const Vector2& r) {
+        return {b.vx + b.omega * r.y(), b.vz - b.omega * r.x()};
+    }
+
+    [[nodiscard]] double effective_mass(const Vector2& r, const Vector2& dir) const {
+        const double arm = r.y() * dir.x() - r.x() * dir.y();  // (r × dir)_y
+        return 1.0 / (1.0 / scene_->inertia.mass_kg + arm * arm / scene_->inertia.principal_inertia_kgm2[1]);
+    }
+
+    // The penalty's normal force at contact c, r from the centre, v its point's velocity.
+    [[nodiscard]] double normal_force(const Body& b, const Contact& c, const Vector2& r, const Vector2& v) const {
+        const double vn = v.dot(c.normal);
+        const double damping = b.damping_Ns_per_m
+                                   ? *b.damping_Ns_per_m
+                                   : 2.0 * scene_->contact.damping_ratio * std::sqrt(b.stiffness * effective_mass(r, c.normal));
+        return std::max(0.0, b.stiffness * c.depth - damping * vn);
+    }
+
     void substep(Body& b, double h) {
         const PlanarBoxScene& s = *scene_;
         const double m = s.inertia.mass_kg;
@@ -233,22 +268,13 @@ private:
         const auto count = static_cast<double>(contacts_.size());
         for (const Contact& c : contacts_) {
             const Vector2 r(c.point.x() - b.x, c.point.y() - b.z);
-            // Velocity of the body's material point at the contact: v + ω ŷ × r.
-            const Vector2 v(b.vx + b.omega * r.y(), b.vz - b.omega * r.x());
+            const Vector2 v = point_velocity(b, r);
             const Vector2 t(-c.normal.y(), c.normal.x());
-            auto effective_mass = [&](const Vector2& dir) {
-                const double arm = r.y() * dir.x() - r.x() * dir.y();  // (r × dir)_y
-                return 1.0 / (1.0 / m + arm * arm / inertia);
-            };
-            const double vn = v.dot(c.normal);
-            const double damping = b.damping_Ns_per_m
-                                       ? *b.damping_Ns_per_m
-                                       : 2.0 * s.contact.damping_ratio * std::sqrt(b.stiffness * effective_mass(c.normal));
-            const double fn = std::max(0.0, b.stiffness * c.depth - damping * vn);
+            const double fn = normal_force(b, c, r, v);
             // Friction shares the stopping force among simultaneous contacts
             // so that together they do not reverse the sliding.
             const double vt = v.dot(t);
-            const double stop_slip = effective_mass(t) * std::abs(vt) / (h * count);
+            const double stop_slip = effective_mass(r, t) * std::abs(vt) / (h * count);
             const double ft = -std::copysign(std::min(b.friction * fn, stop_slip), vt);
             const Vector2 f = fn * c.normal + ft * t;
             fx += f.x();

@@ -310,6 +310,35 @@ public:
         return deepest.depth;
     }
 
+    /// Body k's contact points as the last step left them (models
+    /// `ContactReportingEngine`): the points of its manifolds with the
+    /// environment that touch or carried an impulse, found at the step's
+    /// start pose, with the normal impulse the solver applied over the step
+    /// divided by the step as the force. Reading the manifolds changes
+    /// nothing; a reset clears them, so a reset body reports none until it steps.
+    void contacts(std::size_t k, std::vector<ContactPoint>& out) const {
+        out.clear();
+        if (!bodies_[k].in_world) return;
+        const btCollisionObject* body = bodies_[k].body.get();
+        const double h = scene_->time_step_s;
+        for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
+            const btPersistentManifold& manifold = *dispatcher_->getManifoldByIndexInternal(m);
+            const bool on_a = manifold.getBody0() == body;
+            if (!on_a && manifold.getBody1() != body) continue;
+            for (int c = 0; c < manifold.getNumContacts(); ++c) {
+                const btManifoldPoint& point = manifold.getContactPoint(c);
+                const double depth = -static_cast<double>(point.getDistance());
+                const double force = static_cast<double>(point.getAppliedImpulse()) / h;
+                if (depth < 0.0 && !(force > 0.0)) continue;
+                // Bullet's normal points from body B to body A.
+                const Vector3 normal = internal::from_bt(point.m_normalWorldOnB) * (on_a ? 1.0 : -1.0);
+                const Vector3 middle =
+                    0.5 * (internal::from_bt(point.getPositionWorldOnA()) + internal::from_bt(point.getPositionWorldOnB()));
+                out.push_back({middle, normal, std::max(0.0, force), std::max(0.0, depth)});
+            }
+        }
+    }
+
 private:
     struct Body {
         std::unique_ptr<btRigidBody> body;

@@ -1,5 +1,6 @@
 #pragma once
-// The Simbody backend (Debian's Simbody 3.7). Models `ContactEngine`.
+// The Simbody backend (Debian's Simbody 3.7). Models `ContactEngine` and
+// `ContactReportingEngine`.
 //
 // One Simbody system per `make_world(n)`: n mobilized bodies on Ground, one
 // per particle, the mobilizer giving the DoF projection (`Free` 6-DoF,
@@ -223,6 +224,46 @@ public:
             }
         }
         return deepest;
+    }
+
+    /// Body k's contacts at its current state (models
+    /// `ContactReportingEngine`): one per pair of a part box and an
+    /// environment box that presses, at the pair's centre of pressure, with the
+    /// elastic foundation's normal forces summed over the patch (their sum's
+    /// direction is the normal) and the deepest compression of its layers.
+    /// Realizing the state's forces for this is a cache computation: every
+    /// step recomputes them from q and u.
+    void contacts(std::size_t k, std::vector<ContactPoint>& out) const {
+        out.clear();
+        Model& m = *model_;
+        if (!m.enabled[k]) return;
+        m.system.realize(m.state, SimTK::Stage::Velocity);
+        const SimTK::MobilizedBodyIndex body = m.bodies[k].getMobilizedBodyIndex();
+        const SimTK::ContactSnapshot& active = m.tracker.getActiveContacts(m.state);
+        SimTK::ContactPatch patch;
+        for (int c = 0; c < m.contact.getNumContactForces(m.state); ++c) {
+            const SimTK::ContactForce& force = m.contact.getContactForce(m.state, c);
+            const SimTK::Contact& contact = active.getContactById(force.getContactId());
+            const bool body_is_second = m.tracker.getMobilizedBody(contact.getSurface2()).getMobilizedBodyIndex() == body;
+            if (!body_is_second && m.tracker.getMobilizedBody(contact.getSurface1()).getMobilizedBodyIndex() != body)
+                continue;
+            if (!m.contact.calcContactPatchDetailsById(m.state, force.getContactId(), patch)) continue;
+            // Details' normals point into surface 2; the normal force on the
+            // body is their normal components, turned for a first surface.
+            Vector3 normal_force = Vector3::Zero();
+            double depth = 0.0;
+            for (int d = 0; d < patch.getNumDetails(); ++d) {
+                const SimTK::ContactDetail& detail = patch.getContactDetail(d);
+                const SimTK::Vec3 n = detail.getContactNormal().asVec3();
+                normal_force += internal::from_simtk(SimTK::dot(detail.getForceOnSurface2(), n) * n);
+                depth = std::max(depth, detail.getDeformation());
+            }
+            if (!body_is_second) normal_force = -normal_force;
+            const double magnitude = normal_force.norm();
+            if (!(magnitude > 0.0)) continue;  // a patch separating faster than it presses
+            out.push_back({internal::from_simtk(force.getContactPoint()), Vector3(normal_force / magnitude), magnitude,
+                           depth});
+        }
     }
 
 private:
