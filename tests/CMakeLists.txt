@@ -260,6 +260,9 @@ if(Boost_FOUND)
     aobest_add_test_executable(aobest-bench-tests benchmark_harness/statistics.cpp benchmark_harness/output_file.cpp
         benchmark_harness/plan_trace.cpp benchmark_harness/held_out_adoption.cpp)
     target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
+    if(TARGET aobest-harness)  # the page's data (html_view.hpp) and its parts
+        target_link_libraries(aobest-bench-tests PRIVATE aobest-harness)
+    endif()
     target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/benchmark_harness")
     target_compile_definitions(aobest-bench-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()

@@ -5,7 +5,7 @@
 // was planned on) and writes the page.
 //
 //   aobest-view --plan peg-3d-demo.json [--scene-file SCENE.json] [--backend simbody]
-//               [--fresh 50] [--rate 200] [--threads 2] [--html peg-3d-demo.html]
+//               [--fresh 50] [--rate 200] [--contacts planning] [--threads 2] [--html peg-3d-demo.html]
 
 #include "cli.hpp"
 #include "plan_file.hpp"
@@ -45,6 +45,7 @@ int run(int argc, char** argv) {
     std::size_t fresh = 50;
     double rate = 200.0;
     std::size_t threads = std::max(1U, std::thread::hardware_concurrency());
+    PageContacts contacts = PageContacts::planning;
     app.add_option("--plan", plan_path, "a plan's PREFIX.json, as aobest-plan and aobest-demo write it")
         ->type_name("PLAN.json")
         ->required();
@@ -58,6 +59,10 @@ int run(int argc, char** argv) {
         ->type_name("HZ")
         ->check(positive_number())
         ->capture_default_str();
+    add_choice(app, "--contacts", contacts,
+               {{"planning", PageContacts::planning}, {"all", PageContacts::all}, {"none", PageContacts::none}},
+               "whose contact points the page carries: planning (the planning particles'), all (the fresh grasps' "
+               "too: 1.3 MB more for Peg-3D's 50), none");
     add_threads_flag(app, threads, "threads of the replayed particles");
     if (!app.read(argc, argv)) return 0;
 
@@ -86,7 +91,7 @@ int run(int argc, char** argv) {
         if (const auto at = plan.metadata.find(key); at != plan.metadata.end())
             metadata.emplace_back(key, at->second);  // backend: the one it was planned on
     metadata.emplace_back("scene_file", scene_path);
-    const PageSummary page = write_plan_page(html, *runner, file, page_plan, fresh, rate, metadata);
+    const PageSummary page = write_plan_page(html, *runner, file, page_plan, fresh, rate, metadata, contacts);
     std::printf("%s on %s: %zu samples at %.0f Hz, %zu planning particles, %zu fresh grasps (%zu succeed strict, %zu "
                 "as executed)\nwrote %s (%.1f kB)\n",
                 runner->scene.c_str(), backend.c_str(), page.samples, rate, page_plan.nominal ? 1 : page_plan.particles,

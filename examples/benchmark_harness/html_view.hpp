@@ -5,7 +5,8 @@
 // (examples/benchmark_harness/view/page.html and view.js) with Debian's three.js
 // (libjs-three) inlined, so that the file opens from disk with no server and
 // no network. Lengths are metres in the scene's frame; poses are stored as
-// integers of `position_unit_m` and `quaternion_unit` to keep the page small.
+// integers of `position_unit_m` and `quaternion_unit` to keep the page small,
+// and the particles' contact points likewise (`normal_unit`, `force_unit_N`).
 
 #include "cli.hpp"
 #include "output_file.hpp"
@@ -50,6 +51,16 @@ inline void require_pages_available(const std::string& flag, const PageSources& 
 
 inline constexpr double page_position_unit_m = 1e-4;  // 0.1 mm
 inline constexpr double page_quaternion_unit = 1e-4;
+inline constexpr double page_normal_unit = 1e-3;
+inline constexpr double page_force_unit_N = 1e-2;
+/// Contact points kept per particle and sample, the strongest of those
+/// carrying a force: enough to see where and how hard a part is pushed,
+/// and it bounds the page (a Bullet box on a face has 4 per manifold).
+inline constexpr std::size_t page_contacts_per_particle = 3;
+
+/// Whose contact points a page carries: the planning particles' cost the
+/// Peg-3D page about 0.27 MB (14 %), the 50 fresh grasps' 1.3 MB more.
+enum class PageContacts { none, planning, all };
 
 namespace view_detail {
 
@@ -153,7 +164,35 @@ inline void require_inlinable(const std::string& script, const std::string& path
     return out;
 }
 
-[[nodiscard]] inline Json cloud_json(const CloudTrace& cloud) {
+// Per sample, its contact points flat: particle, position (position
+// units), normal (normal units), normal force (force units); at most
+// `page_contacts_per_particle` per particle, the strongest first, and only
+// those whose force shows on the page (at least one force unit).
+[[nodiscard]] inline Json contacts_json(const CloudTrace& cloud) {
+    Json samples = Json::array();
+    std::vector<ContactPoint> strongest;
+    for (const auto& sample : cloud.contacts) {
+        Json flat = Json::array();
+        for (std::size_t i = 0; i < sample.size(); ++i) {
+            strongest.clear();
+            for (const ContactPoint& c : sample[i])
+                if (page_int(c.normal_force_N, page_force_unit_N) > 0) strongest.push_back(c);
+            std::stable_sort(strongest.begin(), strongest.end(),
+                             [](const ContactPoint& a, const ContactPoint& b) { return a.normal_force_N > b.normal_force_N; });
+            strongest.resize(std::min(strongest.size(), page_contacts_per_particle));
+            for (const ContactPoint& c : strongest) {
+                flat.push_back(i);
+                for (int a = 0; a < 3; ++a) flat.push_back(page_int(c.position_m[a], page_position_unit_m));
+                for (int a = 0; a < 3; ++a) flat.push_back(page_int(c.normal[a], page_normal_unit));
+                flat.push_back(page_int(c.normal_force_N, page_force_unit_N));
+            }
+        }
+        samples.push_back(std::move(flat));
+    }
+    return samples;
+}
+
+[[nodiscard]] inline Json cloud_json(const CloudTrace& cloud, bool with_contacts) {
     Json poses = Json::array();
     for (const auto& sample : cloud.poses) {
         Json flat = Json::array();
@@ -163,9 +202,11 @@ inline void require_inlinable(const std::string& script, const std::string& path
     }
     Json removed = Json::array();
     for (const auto& r : cloud.removed_at) removed.push_back(r ? Json(*r) : Json(nullptr));
-    return {{"count", cloud.removed_at.size()}, {"poses", std::move(poses)}, {"removed_at", std::move(removed)},
-            {"mean_force_N", rounded(cloud.mean_force_N, 1e-3)}, {"spring_work_J", rounded(cloud.spring_work_J, 1e-7)},
-            {"left_bounds_segment", cloud.left_bounds_segment ? Json(*cloud.left_bounds_segment) : Json(nullptr)}};
+    Json out = {{"count", cloud.removed_at.size()}, {"poses", std::move(poses)}, {"removed_at", std::move(removed)},
+                {"mean_force_N", rounded(cloud.mean_force_N, 1e-3)}, {"spring_work_J", rounded(cloud.spring_work_J, 1e-7)},
+                {"left_bounds_segment", cloud.left_bounds_segment ? Json(*cloud.left_bounds_segment) : Json(nullptr)}};
+    if (with_contacts) out["contacts"] = contacts_json(cloud);
+    return out;
 }
 
 [[nodiscard]] inline const char* outcome_name(GraspOutcome o) {
@@ -182,7 +223,8 @@ inline void require_inlinable(const std::string& script, const std::string& path
 
 /// The page's data: everything view.js draws.
 [[nodiscard]] inline Json page_data(const SceneFile& file, const PlanReplay& replay, const TrajectoryMetadata& metadata,
-                                    double rate_hz, const std::string& flag) {
+                                    double rate_hz, const std::string& flag,
+                                    PageContacts contacts = PageContacts::planning) {
     Json meta = Json::object();
     for (const auto& [key, value] : metadata) meta[key] = std::visit([](const auto& v) { return Json(v); }, value);
     Json set_points = Json::array();
@@ -193,15 +235,17 @@ inline void require_inlinable(const std::string& script, const std::string& path
                  {"rate_hz", rate_hz},
                  {"position_unit_m", page_position_unit_m},
                  {"quaternion_unit", page_quaternion_unit},
+                 {"normal_unit", page_normal_unit},
+                 {"force_unit_N", page_force_unit_N},
                  {"limits", {{"max_force_N", file.task.assembly.limits.max_force_N},
                              {"max_torque_Nm", file.task.assembly.limits.max_torque_Nm}}},
                  {"environment", view_detail::shapes_json(file.environment, file.environment_meshes, flag)},
                  {"part", view_detail::shapes_json(file.part, file.part_meshes, flag)},
                  {"goal", {{"pose", view_detail::pose_json(goal.goal)}, {"radius_m", goal.radius_m}}},
                  {"set_point", std::move(set_points)},
-                 {"planning", view_detail::cloud_json(replay.planning)}};
+                 {"planning", view_detail::cloud_json(replay.planning, contacts != PageContacts::none)}};
     if (!replay.fresh.strict.empty()) {
-        Json fresh = view_detail::cloud_json(replay.fresh.cloud);
+        Json fresh = view_detail::cloud_json(replay.fresh.cloud, contacts == PageContacts::all);
         for (const auto& [key, outcomes] : {std::pair{"strict", &replay.fresh.strict},
                                             std::pair{"as_executed", &replay.fresh.as_executed}}) {
             Json names = Json::array();

@@ -50,10 +50,11 @@ struct PageSummary {
 };
 
 /// Replays `plan` on `runner` at `rate_hz` with `fresh` grasps (those of the
-/// plan's evaluation seed) and writes its page to `path`.
+/// plan's evaluation seed) and writes its page to `path`, with the contact
+/// points of `contacts`.
 inline PageSummary write_plan_page(const std::string& path, const SceneRunner& runner, const SceneFile& file,
                                    const PagePlan& plan, std::size_t fresh, double rate_hz,
-                                   TrajectoryMetadata metadata) {
+                                   TrajectoryMetadata metadata, PageContacts contacts = PageContacts::planning) {
     const PlanReplay replay = runner.replay(plan.controls, plan.particles, plan.seed, plan.nominal, fresh,
                                             evaluation_seed(plan.seed), rate_hz);
     PageSummary summary;
@@ -67,7 +68,7 @@ inline PageSummary write_plan_page(const std::string& path, const SceneRunner& r
                                      {"fresh_grasps", std::uint64_t{fresh}},
                                      {"fresh_success_strict", std::uint64_t{summary.fresh_successes}},
                                      {"fresh_success_as_executed", std::uint64_t{summary.fresh_successes_as_executed}}});
-    const Json data = page_data(file, replay, metadata, rate_hz, "--html");
+    const Json data = page_data(file, replay, metadata, rate_hz, "--html", contacts);
     summary.bytes = write_page(path, "--html", data, runner.scene + " on " + runner.backend);
     return summary;
 }

@@ -8,10 +8,13 @@
 // evaluation computed, knots and resets included.
 // A plan whose set point leaves the dynamics' bounds is traced up to the
 // segment that leaves them, as replay() and evaluate_plan stop there.
+// At each sample the particles' contact points are kept too
+// (Workspace::trace_contacts_at), which changes none of the motion.
 
 #include <aobest/aobest.hpp>
 #include <aobest/io/trajectory_export.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +32,9 @@ struct CloudTrace {
     std::vector<std::optional<std::size_t>> removed_at;
     std::vector<double> mean_force_N;         ///< per sample: mean |f| of h over the particles still in
     std::vector<double> spring_work_J;        ///< per sample: ∫ mean spring-work rate so far (the cost without its time floor)
+    /// [sample][particle]: its contact points there, as the engine reports
+    /// them (assembly/contact_engine.hpp); empty for an engine that does not
+    std::vector<std::vector<std::vector<ContactPoint>>> contacts;
     ParticleBelief end;                       ///< the belief at the end of the plan (or where it left the bounds)
     /// the segment whose set point left the dynamics' bounds, where the
     /// trace stops; none if the whole plan is traced
@@ -83,10 +89,18 @@ CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const st
     std::size_t step = 0;  // global step of the segment's first step
     std::size_t sample = 0;
     double work = 0.0;
-    // Step `global_step`, particle i's state there being `at(i)`: removals,
-    // and a sample where one is wanted (or `always`); returns the mean
-    // spring-work rate of the particles still in.
-    const auto take_step = [&](std::size_t global_step, const auto& at, bool always) {
+    // The contact steps of a segment of `steps` from global step `first`: the
+    // wanted ones within it, as steps of the segment.
+    const auto contact_steps = [&](std::size_t first, std::size_t steps) {
+        std::vector<std::size_t> local;
+        for (const std::size_t w : wanted)
+            if (w >= first && w <= first + steps && (local.empty() || local.back() != w - first)) local.push_back(w - first);
+        return local;
+    };
+    // Step `global_step`, particle i's state there being `at(i)` and its
+    // contacts `contacts_of(i)`: removals, and a sample where one is wanted
+    // (or `always`); returns the mean spring-work rate of the particles still in.
+    const auto take_step = [&](std::size_t global_step, const auto& at, const auto& contacts_of, bool always) {
         double force = 0.0;
         double rate = 0.0;
         std::size_t in = 0;
@@ -107,11 +121,18 @@ CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const st
             trace.poses.push_back(std::move(poses));
             trace.mean_force_N.push_back(force * share);
             trace.spring_work_J.push_back(work);
+            std::vector<std::vector<ContactPoint>> contacts(n);
+            for (std::size_t i = 0; i < n; ++i) contacts[i] = contacts_of(i);
+            trace.contacts.push_back(std::move(contacts));
             ++sample;
         }
         return rate * share;
     };
+    const std::vector<ContactPoint> none;
+    const auto no_contacts = [&](std::size_t) -> const std::vector<ContactPoint>& { return none; };
     for (std::size_t s = 0; s < controls.size(); ++s) {
+        const std::vector<std::size_t> local = contact_steps(step, dynamics.steps_of(controls[s].duration_s));
+        workspace.trace_contacts_at(local);
         if (!dynamics.propagate(belief, controls[s], next, workspace).in_bounds) {
             // Nothing moved: the trace ends at the segment's first step, the
             // belief as the dynamics evaluates it there.
@@ -122,7 +143,7 @@ CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const st
                 const ImpedanceEvaluation e = dynamics.impedance().evaluate(p, belief.grasp_error(i), belief.set_point);
                 return StepTrace{p.pose, e.sample.wrench, dynamics.cost().particle_rate(e.sample), true};
             };
-            take_step(step, at_start, /*always=*/true);
+            take_step(step, at_start, no_contacts, /*always=*/true);
             break;
         }
         const std::size_t steps = dynamics.steps_of(controls[s].duration_s);
@@ -130,7 +151,12 @@ CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const st
         // A segment's end knot is the next one's first step.
         for (std::size_t k = 0; k < steps || (last_segment && k == steps); ++k) {
             const auto traced = [&](std::size_t i) { return workspace.trace()[i * (steps + 1) + k]; };
-            const double rate = take_step(step + k, traced, /*always=*/false);
+            const auto at_k = std::lower_bound(local.begin(), local.end(), k);
+            const auto contacts_at_k = [&](std::size_t i) -> const std::vector<ContactPoint>& {
+                if (at_k == local.end() || *at_k != k) return none;
+                return workspace.traced_contacts(i, static_cast<std::size_t>(at_k - local.begin()));
+            };
+            const double rate = take_step(step + k, traced, contacts_at_k, /*always=*/false);
             if (k < steps) work += dt * rate;
         }
         step += steps;

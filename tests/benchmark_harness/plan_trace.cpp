@@ -1,7 +1,12 @@
 // The replay a plan's page shows (examples/benchmark_harness/plan_trace.hpp) is the
 // planner's and the evaluation's own: the planning particles end where
-// replay() puts them, and each fresh grasp ends as evaluate_plan says.
+// replay() puts them (which also shows that keeping their contact points
+// changes none of the motion: replay() keeps none), and each fresh grasp
+// ends as evaluate_plan says; the page's data carries their contact points.
+#include "html_view.hpp"
 #include "plan_trace.hpp"
+
+#include <aobest/backends/analytic/from_scene_file.hpp>
 
 #include <aobest/backends/analytic/toy_peg.hpp>
 
@@ -87,4 +92,45 @@ TEST_CASE("a plan that leaves the bounds is traced up to that segment, and its f
         CHECK(fresh.as_executed[i] == GraspOutcome::out_of_bounds);
         CHECK(evaluation.records[i].out_of_bounds_segment == fresh.cloud.left_bounds_segment);
     }
+}
+
+TEST_CASE("the page's data carries the particles' contact points where they touch, a few per particle, none apart") {
+    const SceneFile file = load_scene_file(std::string(AOBEST_SCENE_DIR) + "/toy-peg.json");
+    const auto dynamics = make_dynamics(analytic::PlanarBoxEngine(analytic::scene_from(file)), file.task);
+    const auto controls = press_down();
+    PlanReplay replay;
+    replay.set_points = resample_set_points(SetPoint{file.task.start, Twist::Zero()}, controls, dynamics.time_step(), 200.0);
+    const ParticleBelief start = file.task.start_belief(6, /*seed=*/3);
+    replay.planning = trace_cloud(dynamics, start, controls, 200.0, /*as_executed=*/false);
+    REQUIRE(replay.planning.contacts.size() == replay.planning.poses.size());
+    // At the start the grasps hang above the hole block: nothing touches.
+    for (const auto& points : replay.planning.contacts.front()) CHECK(points.empty());
+
+    const Json data = page_data(file, replay, {}, 200.0, "--html");
+    const Json& samples = data["planning"]["contacts"];
+    REQUIRE(samples.size() == replay.planning.poses.size());
+    std::size_t touching_samples = 0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        const Json& flat = samples[k];
+        REQUIRE(flat.size() % 8 == 0);
+        std::vector<std::size_t> per_particle(start.particle_count(), 0);
+        for (std::size_t at = 0; at < flat.size(); at += 8) {
+            const auto i = flat[at].get<std::size_t>();
+            REQUIRE(i < start.particle_count());
+            ++per_particle[i];
+            const double force_N = flat[at + 7].get<double>() * page_force_unit_N;
+            const Vector3 normal(flat[at + 4].get<double>(), flat[at + 5].get<double>(), flat[at + 6].get<double>());
+            CHECK(force_N >= 0.0);
+            CHECK(normal.norm() * page_normal_unit == doctest::Approx(1.0).epsilon(0.01));
+            CHECK(normal.y() == 0.0);  // the toy is planar, in x-z
+            // Where the particle is: within its reach of its centre.
+            const Pose& pose = replay.planning.poses[k][i];
+            const Vector3 position(flat[at + 1].get<double>(), flat[at + 2].get<double>(), flat[at + 3].get<double>());
+            CHECK((position * page_position_unit_m - pose.position).norm() < 0.05);
+        }
+        for (const std::size_t count : per_particle) CHECK(count <= page_contacts_per_particle);
+        touching_samples += flat.empty() ? 0U : 1U;
+    }
+    MESSAGE(touching_samples, " of ", samples.size(), " samples with contact points");
+    CHECK(touching_samples > samples.size() / 4);  // the press holds them on the block
 }
