@@ -293,6 +293,15 @@ if(TARGET aobest-view AND TARGET aobest::bullet AND AOBEST_THREE_JS_DIR)
                     --work "${CMAKE_CURRENT_BINARY_DIR}/viewer/${variant}" --fresh 5 --times 0,2 ${broken})
             set_tests_properties(viewer.${variant} PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
         endforeach()
+        # A close-up linked by its URL: the page's camera is the URL's, the
+        # planning particles' contact points are drawn there, and a bad camera
+        # is refused on the page by name and value.
+        add_test(NAME viewer.browser_camera_from_url
+            COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_check.py"
+                --view $<TARGET_FILE:aobest-view> --plan "${CMAKE_CURRENT_SOURCE_DIR}/viewer/peg-3d-plan.json"
+                --work "${CMAKE_CURRENT_BINARY_DIR}/viewer/browser_camera_from_url" --fresh 5 --times 0,2
+                --camera 0.022,-0.045,0.028 --target 0,0,0.002 --camera-time 1.6 --min-contacts 3)
+        set_tests_properties(viewer.browser_camera_from_url PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
     endif()
 else()
     message(STATUS "aobest: no viewer.* tests (need aobest-view with Bullet and libjs-three)")

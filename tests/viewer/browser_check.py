@@ -5,7 +5,18 @@ aobest-view, opens it in headless chromium at two times and checks that
   - the page reports status "ok" and no JavaScript error (#status, --dump-dom),
   - it drew the plan's N planning particles and the M fresh grasps asked for,
   - screenshots at the two times differ where the planning cloud is
-    (the cloud's box on the screen at either time, as #status gives it).
+    (the cloud's box on the screen at either time, as #status gives it);
+
+and, with --camera and --target (a close-up linked by its URL,
+#t=T&camera=x,y,z&target=x,y,z), that
+
+  - the page's three.js camera is where the URL put it, looking at the
+    target (read back from #status), and the screenshot from that URL
+    differs from the default camera's;
+  - the planning particles' contact points are drawn there (at least
+    --min-contacts of them);
+  - a bad camera in the URL is refused on the page by name and value
+    (#message) and the default camera is kept.
 
 --break writes a syntax error into the page's viewer script first: the
 check must then fail on it, and the script exits 0 only if it does (the
@@ -14,6 +25,7 @@ missing.
 """
 
 import argparse
+import html
 import os
 import re
 import shutil
@@ -51,7 +63,23 @@ def page_status(binary, page, fragment):
         fail("t: %s: no #status in the page chromium loaded (exit %d): %s" % (fragment, run.returncode, run.stderr[-400:]))
     attributes = dict(re.findall(r'data-([a-z-]+)="([^"]*)"', match.group(1)))
     attributes["text"] = match.group(2)
+    message = re.search(r'<div id="message"[^>]*>([^<]*)', run.stdout)
+    attributes["message"] = html.unescape(message.group(1)) if message else ""
     return attributes, seconds
+
+
+def vector(text, what):
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        values = []
+    if len(values) != 3:
+        fail("%s: '%s' is not three numbers x,y,z" % (what, text))
+    return values
+
+
+def close(a, b, tolerance=1e-5):
+    return all(abs(x - y) <= tolerance * max(1.0, abs(y)) for x, y in zip(a, b))
 
 
 def read_png(path):
@@ -99,12 +127,13 @@ def read_png(path):
     return width, height, channels, rows
 
 
-def changed_share(first, second, box):
-    """Share of the pixels inside box (x0, y0, x1, y1) that differ between two screenshots."""
+def changed_share(first, second, box=None):
+    """Share of the pixels inside box (x0, y0, x1, y1; default the whole) that differ between two screenshots."""
     w, h, channels, a = read_png(first)
     w2, h2, channels2, b = read_png(second)
     if (w, h, channels) != (w2, h2, channels2):
         fail("the two screenshots differ in size")
+    box = box or (0, 0, w, h)
     x0, y0, x1, y1 = max(0, box[0]), max(0, box[1]), min(w, box[2]), min(h, box[3])
     if x1 <= x0 or y1 <= y0:
         fail("the cloud's box %s lies outside the %dx%d screenshot" % (box, w, h))
@@ -125,6 +154,10 @@ def parse(argv):
     parser.add_argument("--fresh", type=int, default=5)
     parser.add_argument("--times", default="0,2", help="two times in seconds")
     parser.add_argument("--chromium", default=shutil.which("chromium") or shutil.which("chromium-browser"))
+    parser.add_argument("--camera", help="x,y,z: a camera position to link to (metres)")
+    parser.add_argument("--target", help="x,y,z: what that camera looks at (metres)")
+    parser.add_argument("--camera-time", default="2", help="the time of the linked view in seconds")
+    parser.add_argument("--min-contacts", type=int, default=1, help="contact points the linked view must draw")
     parser.add_argument("--break", dest="broken", action="store_true", help="inject a syntax error first")
     return parser.parse_args(argv)
 
@@ -180,6 +213,60 @@ def run_check(args):
               % (times[0], times[1], t, region, 100 * share))
         if share < 0.05:
             fail("the screenshots hardly differ where the cloud was at t = %s s (%.1f %% of its box)" % (t, 100 * share))
+    if args.camera or args.target:
+        check_linked_camera(args, page)
+
+
+def shoot(args, page, fragment, name):
+    shot = os.path.join(args.work, name)
+    if os.path.exists(shot):
+        os.remove(shot)
+    run, _ = chromium(args.chromium, page, fragment, "--screenshot=" + shot)
+    if not os.path.exists(shot):
+        fail("no screenshot of #%s: %s" % (fragment, run.stderr[-400:]))
+    return shot
+
+
+def check_linked_camera(args, page):
+    if not (args.camera and args.target):
+        fail("--camera and --target go together")
+    camera, target = vector(args.camera, "--camera"), vector(args.target, "--target")
+    t = args.camera_time
+    fragment = "t=%s&camera=%s&target=%s" % (t, args.camera, args.target)
+    status, _ = page_status(args.chromium, page, fragment)
+    print("#%s: status %r, camera %s, target %s, %s contact points drawn (%s N), message %r"
+          % (fragment, status.get("status"), status.get("camera"), status.get("target"), status.get("contacts-drawn"),
+             status.get("contact-force"), status["message"]))
+    if status.get("status") != "ok" or status.get("url-errors") != "0":
+        fail("#%s: status %r with %s URL errors: %s" % (fragment, status.get("status"), status.get("url-errors"),
+                                                       status["message"] or status["text"]))
+    if not close(vector(status.get("camera", ""), "the page's camera"), camera):
+        fail("the page's camera is at %s, the URL put it at %s" % (status.get("camera"), args.camera))
+    if not close(vector(status.get("target", ""), "the page's target"), target):
+        fail("the page's camera looks at %s, the URL said %s" % (status.get("target"), args.target))
+    if int(status.get("contacts-drawn", "0")) < args.min_contacts:
+        fail("#%s: %s contact points drawn, at least %d expected" % (fragment, status.get("contacts-drawn"),
+                                                                   args.min_contacts))
+    default, _ = page_status(args.chromium, page, "t=" + t)
+    linked_shot = shoot(args, page, fragment, "linked.png")
+    default_shot = shoot(args, page, "t=" + t, "default-camera.png")
+    share, _ = changed_share(linked_shot, default_shot)
+    print("pixels changed between the linked camera's screenshot and the default camera's: %.1f %%" % (100 * share))
+    if share < 0.2:
+        fail("the screenshot from the linked camera hardly differs from the default camera's (%.1f %%)" % (100 * share))
+
+    bad = "t=%s&camera=1,2&target=%s" % (t, args.target)
+    refused, _ = page_status(args.chromium, page, bad)
+    print("#%s: status %r, camera %s, message %r" % (bad, refused.get("status"), refused.get("camera"),
+                                                   refused["message"]))
+    if refused.get("status") != "ok" or refused.get("url-errors") != "1":
+        fail("#%s: status %r with %s URL errors, not 'ok' with one" % (bad, refused.get("status"),
+                                                                      refused.get("url-errors")))
+    if "camera: value '1,2'" not in refused["message"]:
+        fail("#%s: the page's message %r does not name camera and its value '1,2'" % (bad, refused["message"]))
+    if refused.get("camera") != default.get("camera") or refused.get("target") != default.get("target"):
+        fail("#%s: the camera moved to %s looking at %s; the default is %s looking at %s"
+             % (bad, refused.get("camera"), refused.get("target"), default.get("camera"), default.get("target")))
 
 
 def main():

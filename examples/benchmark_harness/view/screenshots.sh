@@ -7,7 +7,12 @@
 # plans are kept beside the figures, metadata and controls only
 # (OUT/plans/SCENE.json), so that `aobest-view --plan` makes any page again.
 #
+# With --view, one screenshot of a kept plan's page at a linked view (a
+# close-up: the URL's t, camera, target, contacts, as the page's "link view"
+# button writes them): OUT/NAME.png of PLAN's page opened at #FRAGMENT.
+#
 #   examples/benchmark_harness/view/screenshots.sh [BUILD_DIR (build)] [OUT (docs/figures/viewer)] [SCENE...]
+#   examples/benchmark_harness/view/screenshots.sh BUILD_DIR OUT --view PLAN.json NAME 'FRAGMENT'
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 build=${1:-build}
@@ -15,9 +20,23 @@ out=${2:-docs/figures/viewer}
 shift $(($# < 2 ? $# : 2))
 only=" $* "
 command -v chromium >/dev/null || { echo "screenshots.sh: needs chromium (bash cmake/install-deps.sh)" >&2; exit 1; }
-mkdir -p "$out/plans"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+shoot() {  # PNG URL
+    chromium --headless --no-sandbox --disable-gpu --use-angle=swiftshader --enable-unsafe-swiftshader \
+        --hide-scrollbars --window-size=800,500 --screenshot="$1" "$2" 2>/dev/null
+}
+
+if [ "${1:-}" = "--view" ]; then
+    [ $# -eq 4 ] || { echo "screenshots.sh: --view takes PLAN.json NAME FRAGMENT" >&2; exit 2; }
+    mkdir -p "$out"
+    "$build/examples/aobest-view" --plan "$2" --fresh 50 --threads 2 --html "$work/view.html"
+    shoot "$out/$3.png" "file://$work/view.html#$4"
+    echo "$out/$3.png: $2 at #$4"
+    exit 0
+fi
+
+mkdir -p "$out/plans"
 
 # scene, AO-B-EST budget in seconds, the seeds to try. Rail-3D is rarely
 # solved within a minute (docs/benchmarks.md); its first seeds are two of
@@ -46,9 +65,7 @@ EOF
     duration=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["metadata"]["duration_s"])' "$work/$scene.json")
     i=0
     for t in 0 $(python3 -c "print($duration / 2, $duration)"); do
-        chromium --headless --no-sandbox --disable-gpu --use-angle=swiftshader --enable-unsafe-swiftshader \
-            --hide-scrollbars --window-size=800,500 --screenshot="$out/$scene-t$i.png" \
-            "file://$work/$scene.html#t=$t" 2>/dev/null
+        shoot "$out/$scene-t$i.png" "file://$work/$scene.html#t=$t"
         echo "$out/$scene-t$i.png: t = $t s"
         i=$((i + 1))
     done

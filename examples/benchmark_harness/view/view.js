@@ -1,20 +1,29 @@
 // The plan page's viewer (three.js r111, global THREE): draws the data of
 // <script id="plan-data"> (examples/benchmark_harness/html_view.hpp writes it) and
 // follows a time slider. Frame and units are the scene file's: metres, z up.
-// The URL fragment sets the start: #t=1.5 (seconds, paused there),
-// &semantics=strict|as_executed, &fresh=0 (hide the fresh grasps).
+// The URL (its fragment, else its query) sets the start: t=1.5 (seconds,
+// paused there), semantics=strict|as_executed, fresh=0 (hide the fresh
+// grasps), camera=x,y,z and target=x,y,z (metres, scene frame: where the
+// camera is and what it looks at), contacts=planning|fresh|all|none|pI|fJ
+// (whose contact points are drawn: pI planning particle I, fJ fresh grasp J).
+// A bad value is named in #message and the default is kept. The "link" button
+// writes the current time, camera and choices into the URL.
 // #status reports to a headless browser: data-status "ok" once drawn, the
-// particles drawn, the cloud's box on the screen and the time the page took
-// from navigation to its first frame.
+// particles and contact points drawn, the camera's position and target, the
+// cloud's box on the screen and the time the page took from navigation to
+// its first frame.
 (function () {
   'use strict';
 
   var data = JSON.parse(document.getElementById('plan-data').textContent);
   var POS = data.position_unit_m;
   var QUAT = data.quaternion_unit;
+  var NORMAL = data.normal_unit;
+  var FORCE = data.force_unit_N;
   var COLORS = {
     environment: 0x8d99ae, part: 0x2b6cb0, goal: 0x2f9e44, path: 0xe8590c,
-    success: 0x2f9e44, 'over-limit': 0xd62828, 'outside-goal': 0xf08c00, 'out-of-bounds': 0x7048e8
+    success: 0x2f9e44, 'over-limit': 0xd62828, 'outside-goal': 0xf08c00, 'out-of-bounds': 0x7048e8,
+    contact: 0xc2255c
   };
   var OUTCOME_TEXT = {
     success: 'success: in the goal at rest',
@@ -132,6 +141,58 @@
   var planning = makeCloud(data.planning, function () { return COLORS.part; }, 0.3, 'planning-particle');
   var fresh = data.fresh ? makeCloud(data.fresh, function () { return COLORS.success; }, 0, 'fresh-grasp') : [];
 
+  // Contact points: a sphere at each and an arrow along its normal force
+  // that grows with the force (0.6 of the part's size at the wrench limit),
+  // from a pool that grows to the most ever shown at once. They are drawn
+  // last and through everything: a contact is where surfaces meet, so it is
+  // always half hidden.
+  var contactGroup = new THREE.Group();
+  scene.add(contactGroup);
+  var contactSphere = new THREE.SphereBufferGeometry(0.012 * partSize, 12, 8);
+  function onTop(object) {
+    object.material.depthTest = false;
+    object.material.transparent = true;
+    object.renderOrder = 10;
+    return object;
+  }
+  var contactPool = [];
+  function contactMarker(n) {
+    while (contactPool.length <= n) {
+      var marker = new THREE.Group();
+      marker.add(onTop(new THREE.Mesh(contactSphere, new THREE.MeshBasicMaterial({ color: COLORS.contact }))));
+      var arrow = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, COLORS.contact);
+      onTop(arrow.line);
+      onTop(arrow.cone);
+      marker.add(arrow);
+      marker.arrow = arrow;
+      contactGroup.add(marker);
+      contactPool.push(marker);
+    }
+    return contactPool[n];
+  }
+  function arrowLength(forceN) {
+    return partSize * (0.04 + 0.6 * Math.min(1, forceN / Math.max(1e-9, data.limits.max_force_N)));
+  }
+  // Draws particle i's contacts of sample k of `cloud` from marker `used` on;
+  // returns the markers used.
+  function drawContacts(cloud, k, i, used) {
+    var flat = cloud.contacts ? cloud.contacts[k] : null;
+    if (!flat) return used;
+    for (var at = 0; at + 7 < flat.length; at += 8) {
+      if (flat[at] !== i) continue;
+      var marker = contactMarker(used++);
+      marker.visible = true;
+      marker.position.set(flat[at + 1] * POS, flat[at + 2] * POS, flat[at + 3] * POS);
+      var force = flat[at + 7] * FORCE;
+      var normal = new THREE.Vector3(flat[at + 4], flat[at + 5], flat[at + 6]).multiplyScalar(NORMAL).normalize();
+      var length = arrowLength(force);
+      marker.arrow.setDirection(normal);
+      marker.arrow.setLength(length, Math.min(0.2 * length, 0.1 * partSize), Math.min(0.06 * length, 0.03 * partSize));
+      marker.forceN = force;
+    }
+    return used;
+  }
+
   // A grid under everything, 10 mm cells, in the x-y plane (z up).
   var world = new THREE.Box3().setFromObject(environment);
   world.expandByPoint(new THREE.Box3().setFromPoints(pathPoints).min);
@@ -196,6 +257,8 @@
     data.fresh ? swatch(COLORS['outside-goal'], 'fresh: ' + OUTCOME_TEXT['outside-goal'], true) : '',
     data.fresh && leftBounds(data.fresh, 'fresh') !== '' ?
       swatch(COLORS['out-of-bounds'], 'fresh: ' + OUTCOME_TEXT['out-of-bounds'], true) : '',
+    data.planning.contacts ? swatch(COLORS.contact, 'contact point; arrow: normal force (0.6 part size at ' +
+                                    data.limits.max_force_N + ' N)') : '',
     '<div>metres, scene frame, z up; grid 10 mm</div>'
   ].join('');
 
@@ -256,9 +319,11 @@
   var playing = false;
   var lastFrame = null;
 
+  // Places the cloud's parts at time t; returns the sample each drawn part
+  // is shown at, by part (null: not drawn).
   function showCloud(parts, cloud, t, visible, outcomes) {
     var k = sampleAt(cloud.poses, t);
-    var drawn = 0;
+    var shownAt = [];
     for (var i = 0; i < parts.length; ++i) {
       var removed = cloud.removed_at[i];
       var strictRemoval = outcomes && outcomes[i] === 'over-limit';
@@ -267,12 +332,49 @@
       var at = gone && strictRemoval ? Math.max(0, removed - 1) : k;
       var show = visible && (!gone || strictRemoval);
       parts[i].visible = show;
+      shownAt.push(show ? at : null);
       if (!show) continue;
       place(parts[i], readPose(cloud.poses[at], 7 * i));
       if (outcomes) parts[i].children.forEach(function (child) { child.material.color.setHex(COLORS[outcomes[i]]); });
-      ++drawn;
     }
-    return drawn;
+    return shownAt;
+  }
+  function countShown(shownAt) { return shownAt.filter(function (at) { return at !== null; }).length; }
+
+  // Whose contacts are drawn: the #contacts choice, for the parts shown.
+  var contactsChoice = document.getElementById('contacts');
+  function addOption(value, label) {
+    var option = document.createElement('option');
+    option.value = value;
+    option.textContent = label;
+    contactsChoice.appendChild(option);
+  }
+  // Only the clouds whose contacts the page carries (aobest-view --contacts).
+  var planningContacts = Boolean(data.planning.contacts);
+  var freshContacts = Boolean(data.fresh && data.fresh.contacts);
+  if (planningContacts) addOption('planning', 'planning');
+  if (freshContacts) { addOption('fresh', 'fresh'); addOption('all', 'all'); }
+  addOption('none', 'none');
+  if (planningContacts) for (var pi = 0; pi < data.planning.count; ++pi) addOption('p' + pi, 'planning #' + pi);
+  if (freshContacts) for (var fi = 0; fi < data.fresh.count; ++fi) addOption('f' + fi, 'fresh #' + fi);
+  contactsChoice.disabled = !planningContacts && !freshContacts;
+  function selected(kind, i) {
+    var choice = contactsChoice.value;
+    return choice === 'all' || choice === kind || choice === kind.charAt(0) + i;
+  }
+  function showContacts(planningAt, freshAt) {
+    var used = 0;
+    var force = 0;
+    [[planningAt, data.planning, 'planning'], [freshAt, data.fresh, 'fresh']].forEach(function (c) {
+      c[0].forEach(function (at, i) {
+        if (at === null || !selected(c[2], i)) return;
+        var before = used;
+        used = drawContacts(c[1], at, i, used);
+        for (var m = before; m < used; ++m) force += contactPool[m].forceN;
+      });
+    });
+    for (var m = used; m < contactPool.length; ++m) contactPool[m].visible = false;
+    return { drawn: used, forceN: force };
   }
 
   var status = document.getElementById('status');
@@ -281,13 +383,18 @@
     slider.value = String(k);
     document.getElementById('clock').textContent = 't = ' + time.toFixed(3) + ' s / ' + duration.toFixed(3) + ' s';
     place(setPointFrame, readPose(data.set_point[k], 0));
-    var drawnPlanning = showCloud(planning, data.planning, time, showPlanning.checked, null);
-    var drawnFresh = data.fresh ? showCloud(fresh, data.fresh, time, showFresh.checked, data.fresh[semantics.value]) : 0;
+    var planningAt = showCloud(planning, data.planning, time, showPlanning.checked, null);
+    var freshAt = data.fresh ? showCloud(fresh, data.fresh, time, showFresh.checked, data.fresh[semantics.value]) : [];
+    var contacts = showContacts(planningAt, freshAt);
     drawPlot(time);
     render();
     if (status.dataset.status !== 'error') {
-      status.dataset.particlesDrawn = String(drawnPlanning);
-      status.dataset.freshDrawn = String(drawnFresh);
+      status.dataset.particlesDrawn = String(countShown(planningAt));
+      status.dataset.freshDrawn = String(countShown(freshAt));
+      status.dataset.contactsDrawn = String(contacts.drawn);
+      status.dataset.contactForce = contacts.forceN.toFixed(2);
+      status.dataset.camera = vectorText(camera.position);
+      status.dataset.target = vectorText(controls.target);
       status.dataset.time = time.toFixed(4);
       status.dataset.cloudBox = cloudBox(planning).join(',');
     }
@@ -338,20 +445,93 @@
   }
   playButton.addEventListener('click', function () { setPlaying(!playing); });
   slider.addEventListener('input', function () { setPlaying(false); time = Number(slider.value) / rate; update(); });
-  [semantics, showPlanning, showFresh].forEach(function (e) { e.addEventListener('change', update); });
+  [semantics, showPlanning, showFresh, contactsChoice].forEach(function (e) { e.addEventListener('change', update); });
+  controls.addEventListener('change', function () {
+    status.dataset.camera = vectorText(camera.position);
+    status.dataset.target = vectorText(controls.target);
+  });
   window.addEventListener('resize', resize);
 
-  // --- start: the URL fragment, else play from the start ----------------------------
+  // --- start: the URL (fragment over query), else play from the start -------------
+  function vectorText(v) { return [v.x, v.y, v.z].map(function (x) { return Number(x.toPrecision(6)); }).join(','); }
   var fragment = {};
-  location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
-    var at = kv.indexOf('=');
-    if (at > 0) fragment[decodeURIComponent(kv.slice(0, at))] = decodeURIComponent(kv.slice(at + 1));
+  [location.search.replace(/^\?/, ''), location.hash.replace(/^#/, '')].forEach(function (part) {
+    part.split('&').forEach(function (kv) {
+      var at = kv.indexOf('=');
+      if (at > 0) fragment[decodeURIComponent(kv.slice(0, at))] = decodeURIComponent(kv.slice(at + 1));
+    });
   });
+  var urlErrors = [];
+  function refuse(name, value, why) {
+    urlErrors.push(name + ': value \'' + value + '\' ' + why);
+  }
+  // Three finite numbers x,y,z, or null (refused by name).
+  function urlVector(name) {
+    var value = fragment[name];
+    if (value === undefined) return null;
+    var parts = value.split(',');
+    var numbers = parts.map(function (x) { return x.trim() === '' ? NaN : Number(x); });
+    if (parts.length !== 3 || !numbers.every(isFinite)) {
+      refuse(name, value, 'is not three numbers x,y,z in metres; the default camera is kept');
+      return null;
+    }
+    return new THREE.Vector3(numbers[0], numbers[1], numbers[2]);
+  }
   if (fragment.semantics === 'strict' || fragment.semantics === 'as_executed') semantics.value = fragment.semantics;
+  else if (fragment.semantics !== undefined) refuse('semantics', fragment.semantics, 'is not strict or as_executed');
   if (fragment.fresh === '0') showFresh.checked = false;
   if (!data.fresh) { showFresh.checked = false; showFresh.disabled = true; semantics.disabled = true; }
+  if (fragment.contacts !== undefined) {
+    var known = Array.prototype.some.call(contactsChoice.options, function (o) { return o.value === fragment.contacts; });
+    if (known) contactsChoice.value = fragment.contacts;
+    else refuse('contacts', fragment.contacts, 'is not one of ' +
+                Array.prototype.map.call(contactsChoice.options, function (o) { return o.value; })
+                  .filter(function (v) { return !/^[pf][0-9]/.test(v); }).join(', ') +
+                (planningContacts ? ', p0 to p' + (data.planning.count - 1) : '') +
+                (freshContacts ? ', f0 to f' + (data.fresh.count - 1) : '') + ' on this page');
+  }
+  // Either one refused keeps both at the default: half a linked view is not the view.
+  var errorsBefore = urlErrors.length;
+  var urlCamera = urlVector('camera');
+  var urlTarget = urlVector('target');
+  if (urlErrors.length > errorsBefore) urlCamera = urlTarget = null;
+  var cameraFrom = urlCamera || camera.position.clone();
+  var targetFrom = urlTarget || controls.target.clone();
+  if ((urlCamera || urlTarget) && cameraFrom.distanceTo(targetFrom) === 0) {
+    var which = urlCamera ? 'camera' : 'target';
+    refuse(which, fragment[which], 'puts the camera on its target; the default camera is kept');
+  } else if (urlCamera || urlTarget) {
+    camera.position.copy(cameraFrom);
+    controls.target.copy(targetFrom);
+    // A close-up must not be cut by the default near plane.
+    camera.near = Math.min(camera.near, cameraFrom.distanceTo(targetFrom) / 20);
+    controls.update();
+  }
   var paused = fragment.t !== undefined;
+  if (paused && !isFinite(Number(fragment.t))) { refuse('t', fragment.t, 'is not a time in seconds'); }
   time = paused ? Math.max(0, Math.min(duration, Number(fragment.t) || 0)) : 0;
+  var message = document.getElementById('message');
+  function say(text, isError) {
+    message.textContent = text;
+    message.dataset.kind = isError ? 'error' : 'info';
+    message.style.display = text === '' ? 'none' : 'block';
+  }
+  say(urlErrors.join('; '), urlErrors.length > 0);
+  status.dataset.urlErrors = String(urlErrors.length);
+
+  // "link": the URL of what is on the screen now (time, camera, choices).
+  document.getElementById('link').addEventListener('click', function () {
+    setPlaying(false);
+    var keys = ['t=' + time.toFixed(3), 'camera=' + vectorText(camera.position), 'target=' + vectorText(controls.target),
+                'semantics=' + semantics.value, 'contacts=' + contactsChoice.value];
+    if (!showFresh.checked && data.fresh) keys.push('fresh=0');
+    var url = location.href.replace(/[?#].*$/, '') + '#' + keys.join('&');
+    history.replaceState(null, '', url);
+    var shown = 'this view: ' + url;
+    say(shown, false);
+    if (navigator.clipboard && navigator.clipboard.writeText)
+      navigator.clipboard.writeText(url).then(function () { say(shown + ' (copied)', false); }, function () {});
+  });
   resize();
   if (status.dataset.status !== 'error') {
     status.dataset.status = 'ok';
