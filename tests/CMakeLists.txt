@@ -263,6 +263,10 @@ if(Boost_FOUND)
     if(TARGET aobest-harness)  # the page's data (html_view.hpp) and its parts
         target_link_libraries(aobest-bench-tests PRIVATE aobest-harness)
     endif()
+    if(TARGET aobest::bullet)  # contacts across a knot on the engine that clears them at a reset
+        target_link_libraries(aobest-bench-tests PRIVATE aobest::bullet)
+        target_compile_definitions(aobest-bench-tests PRIVATE AOBEST_BENCH_WITH_BULLET)
+    endif()
     target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/benchmark_harness")
     target_compile_definitions(aobest-bench-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()

@@ -130,6 +130,10 @@ CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const st
     };
     const std::vector<ContactPoint> none;
     const auto no_contacts = [&](std::size_t) -> const std::vector<ContactPoint>& { return none; };
+    // A knot's contacts are the segment's that ends there: the next one
+    // starts from a reset, after which an engine that reports its last
+    // step's contacts (Bullet) has none, though the part still touches.
+    std::vector<std::vector<ContactPoint>> knot_contacts(n);
     for (std::size_t s = 0; s < controls.size(); ++s) {
         const std::vector<std::size_t> local = contact_steps(step, dynamics.steps_of(controls[s].duration_s));
         workspace.trace_contacts_at(local);
@@ -153,12 +157,16 @@ CloudTrace trace_cloud(const Dynamics& dynamics, ParticleBelief belief, const st
             const auto traced = [&](std::size_t i) { return workspace.trace()[i * (steps + 1) + k]; };
             const auto at_k = std::lower_bound(local.begin(), local.end(), k);
             const auto contacts_at_k = [&](std::size_t i) -> const std::vector<ContactPoint>& {
+                if (k == 0 && s > 0) return knot_contacts[i];
                 if (at_k == local.end() || *at_k != k) return none;
                 return workspace.traced_contacts(i, static_cast<std::size_t>(at_k - local.begin()));
             };
             const double rate = take_step(step + k, traced, contacts_at_k, /*always=*/false);
             if (k < steps) work += dt * rate;
         }
+        const bool knot_kept = !local.empty() && local.back() == steps;
+        for (std::size_t i = 0; i < n; ++i)
+            knot_contacts[i] = knot_kept ? workspace.traced_contacts(i, local.size() - 1) : none;
         step += steps;
         std::swap(belief, next);
     }

@@ -6,7 +6,12 @@
 #include "html_view.hpp"
 #include "plan_trace.hpp"
 
+#include "plan_file.hpp"
+
 #include <aobest/backends/analytic/from_scene_file.hpp>
+#ifdef AOBEST_BENCH_WITH_BULLET
+#include <aobest/backends/bullet/from_scene_file.hpp>
+#endif
 
 #include <aobest/backends/analytic/toy_peg.hpp>
 
@@ -134,3 +139,36 @@ TEST_CASE("the page's data carries the particles' contact points where they touc
     MESSAGE(touching_samples, " of ", samples.size(), " samples with contact points");
     CHECK(touching_samples > samples.size() / 4);  // the press holds them on the block
 }
+
+#ifdef AOBEST_BENCH_WITH_BULLET
+TEST_CASE("Bullet's contact points hold across a knot, where the next segment restarts from a reset") {
+    // Bullet reports the contacts its last step solved, and a segment starts
+    // by resetting its bodies: a knot must show the contacts of the segment
+    // that ends there, not the none of a fresh reset. At 1000 Hz every step,
+    // knots included, is a sample of the stored Peg-3D plan.
+    const SceneFile file = load_scene_file(std::string(AOBEST_SCENE_DIR) + "/peg-3d.json");
+    const PlanFile plan = read_plan_file(std::string(AOBEST_SCENE_DIR) + "/../../tests/viewer/peg-3d-plan.json");
+    auto problem = make_problem(bullet::BulletEngine(bullet::scene_from(file)),
+                                bullet::BulletEngine(bullet::scene_from(file.planning_scene())), file.task);
+    const ParticleBelief start = file.task.start_belief(10, /*seed=*/1);
+    const CloudTrace trace = trace_cloud(problem.planning, start, plan.controls, 1000.0, /*as_executed=*/false);
+    std::size_t knots_touching = 0;
+    std::size_t step = 0;
+    for (std::size_t s = 0; s + 1 < plan.controls.size(); ++s) {
+        step += problem.planning.steps_of(plan.controls[s].duration_s);
+        const double knot_s = static_cast<double>(step) * problem.planning.time_step();
+        const auto k = static_cast<std::size_t>(std::llround(knot_s * 1000.0));
+        REQUIRE(k + 1 < trace.contacts.size());
+        for (std::size_t i = 0; i < start.particle_count(); ++i) {
+            const bool before = !trace.contacts[k - 1][i].empty();
+            const bool after = !trace.contacts[k + 1][i].empty();
+            if (before && after) {
+                CHECK(!trace.contacts[k][i].empty());
+                ++knots_touching;
+            }
+        }
+    }
+    MESSAGE(knots_touching, " knots of a particle touching on both sides");
+    CHECK(knots_touching > 0);
+}
+#endif
