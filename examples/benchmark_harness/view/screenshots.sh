@@ -8,7 +8,7 @@
 # (OUT/plans/SCENE.json), so that `aobest-view --plan` makes any page again.
 #
 # With --view, one screenshot of a kept plan's page at a linked view (a
-# close-up: the URL's t, camera, target, contacts, as the page's "link view"
+# close-up: the URL's t, camera, target, contacts, as the page's "link"
 # button writes them): OUT/NAME.png of PLAN's page opened at #FRAGMENT.
 #
 #   examples/benchmark_harness/view/screenshots.sh [BUILD_DIR (build)] [OUT (docs/figures/viewer)] [SCENE...]
