@@ -268,6 +268,13 @@ if(Boost_FOUND)
     aobest_add_test_executable(aobest-bench-tests benchmark_harness/statistics.cpp benchmark_harness/output_file.cpp
         benchmark_harness/plan_trace.cpp benchmark_harness/held_out_adoption.cpp)
     target_link_libraries(aobest-bench-tests PRIVATE Boost::headers)
+    if(TARGET aobest-harness)  # the page's data (html_view.hpp) and its parts
+        target_link_libraries(aobest-bench-tests PRIVATE aobest-harness)
+    endif()
+    if(TARGET aobest::bullet)  # contacts across a knot on the engine that clears them at a reset
+        target_link_libraries(aobest-bench-tests PRIVATE aobest::bullet)
+        target_compile_definitions(aobest-bench-tests PRIVATE AOBEST_BENCH_WITH_BULLET)
+    endif()
     target_include_directories(aobest-bench-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/benchmark_harness")
     target_compile_definitions(aobest-bench-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
@@ -298,6 +305,15 @@ if(TARGET aobest-view AND TARGET aobest::bullet AND AOBEST_THREE_JS_DIR)
                     --work "${CMAKE_CURRENT_BINARY_DIR}/viewer/${variant}" --fresh 5 --times 0,2 ${broken})
             set_tests_properties(viewer.${variant} PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
         endforeach()
+        # A close-up linked by its URL: the page's camera is the URL's, the
+        # planning particles' contact points are drawn there, and a bad camera
+        # is refused on the page by name and value.
+        add_test(NAME viewer.browser_camera_from_url
+            COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_check.py"
+                --view $<TARGET_FILE:aobest-view> --plan "${CMAKE_CURRENT_SOURCE_DIR}/viewer/peg-3d-plan.json"
+                --work "${CMAKE_CURRENT_BINARY_DIR}/viewer/browser_camera_from_url" --fresh 5 --times 0,2
+                --camera 0.022,-0.045,0.028 --target 0,0,0.002 --camera-time 1.6 --min-contacts 3)
+        set_tests_properties(viewer.browser_camera_from_url PROPERTIES SKIP_RETURN_CODE 77 LABELS viewer TIMEOUT 300)
     endif()
 else()
     message(STATUS "aobest: no viewer.* tests (need aobest-view with Bullet and libjs-three)")
