@@ -69,7 +69,7 @@ int run(int argc, char** argv) {
     if (scene_path.empty()) scene_path = plan.meta("scene_file");
     if (scene_path.empty()) scene_path = shipped_scene(plan.meta("scene"));
     if (backend.empty()) backend = plan.meta("backend");
-    const SceneFile file = load_scene_file(scene_path);
+    const SceneFile file = load_scene_file(scene_path, restrictions_of(backend));
     InputFiles inputs = scene_inputs(file);
     inputs.push_back({"the --plan file", plan_path});
     require_writable_page(html, inputs);

@@ -64,8 +64,12 @@ int run(int argc, char** argv) {
     if (!app.read(argc, argv)) return 0;
     levers.apply_to(options);
 
-    const SceneFile file = load_scene_file(path);
-    if (backend.empty()) backend = file.task.dof == DofProjection::planar3 ? "analytic" : "bullet";
+    // The backend's restrictions as the file is read: a scene it cannot take
+    // is refused by the rule it breaks.
+    const SceneFile file = load_scene_file(path, [&](const SceneFile& f) {
+        if (backend.empty()) backend = f.task.dof == DofProjection::planar3 ? "analytic" : "bullet";
+        if (const SceneRestriction restrictions = restrictions_of(backend)) restrictions(f);
+    });
     const auto runner = scene_file_runner(path, backend, on_threads(threads));
     if (!runner) throw UsageError("--backend: value '" + backend + "' is not a backend of this build");
     const std::string planner(to_string(options.planner));

@@ -140,6 +140,10 @@ struct Backend {
     MakeRunner make;  ///< empty where the engine was not built
     /// Whether the shipped benchmark scenes are registered on it (--list).
     bool runs_shipped_scenes = false;
+    /// What the backend cannot take of a scene (e.g. analytic::require_supported),
+    /// checked as the file is read, before the part is placed at its goal;
+    /// empty: it takes every scene.
+    SceneRestriction restrictions;
 };
 
 /// `Backend::make` for an engine whose scene `scene_from(const SceneFile&)` makes.
@@ -221,10 +225,17 @@ inline void read_backend_sections(const SceneFile& file) {
 /// A runner for a scene file on a backend, or nothing for an unknown backend.
 /// Plans at `settings.plan_time_step_s` (0: the file's `planner.time_step_s`)
 /// and rolls the plans out at the file's `time_step_s`.
+/// The restrictions of backend `name` (none for an unknown one).
+[[nodiscard]] inline SceneRestriction restrictions_of(const std::string& name) {
+    const Backend* backend = backend_registry().find(name);
+    return backend != nullptr ? backend->restrictions : SceneRestriction{};
+}
+
 [[nodiscard]] inline std::optional<SceneRunner> scene_file_runner(const std::string& path, const std::string& backend,
                                                                   const RunnerSettings& settings) {
+    const SceneRestriction restrictions = restrictions_of(backend);
     SceneFile file = [&] {
-        if (settings.overrides.empty()) return load_scene_file(path);
+        if (settings.overrides.empty()) return load_scene_file(path, restrictions);
         json::Value doc;
         try {
             doc = json::parse_file(path);
@@ -240,7 +251,7 @@ inline void read_backend_sections(const SceneFile& file) {
                 throw InvalidInput("scene_file", e.what());
             }
         }
-        return read_scene(doc, path);
+        return read_scene(doc, path, restrictions);
     }();
     file.task.assembly.threads = settings.threads;
     if (settings.without_contact_spread) file.task.contact_spread = {};

@@ -12,6 +12,6 @@ using namespace aobest;
 const bench::BackendRegistration analytic_backend{
     {"analytic", {},
      bench::runner_of<analytic::PlanarBoxEngine>("analytic", [](const SceneFile& f) { return analytic::scene_from(f); }),
-     /*runs_shipped_scenes=*/false}};
+     /*runs_shipped_scenes=*/false, analytic::require_supported}};
 
 }  // namespace

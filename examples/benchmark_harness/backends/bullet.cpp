@@ -16,7 +16,7 @@ using namespace aobest;
 
 bench::Backend bullet_backend() {
     bench::Backend backend{"bullet", [](const SceneFile& f) { (void)bullet::read_settings(f); }, {},
-                           /*runs_shipped_scenes=*/true};
+                           /*runs_shipped_scenes=*/true, /*restrictions=*/{}};
 #ifdef AOBEST_BENCH_WITH_BULLET
     backend.make =
         bench::runner_of<bullet::BulletEngine>("bullet", [](const SceneFile& f) { return bullet::scene_from(f); });

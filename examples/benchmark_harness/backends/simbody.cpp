@@ -5,6 +5,7 @@
 
 #include "scenes.hpp"
 
+#include <aobest/backends/simbody/scene_restrictions.hpp>
 #include <aobest/backends/simbody/settings.hpp>
 #ifdef AOBEST_BENCH_WITH_SIMBODY
 #include <aobest/backends/simbody/from_scene_file.hpp>
@@ -16,7 +17,7 @@ using namespace aobest;
 
 bench::Backend simbody_backend() {
     bench::Backend backend{"simbody", [](const SceneFile& f) { (void)simbody::read_settings(f); }, {},
-                           /*runs_shipped_scenes=*/true};
+                           /*runs_shipped_scenes=*/true, simbody::require_supported};
 #ifdef AOBEST_BENCH_WITH_SIMBODY
     backend.make =
         bench::runner_of<simbody::SimbodyEngine>("simbody", [](const SceneFile& f) { return simbody::scene_from(f); });

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -92,10 +93,11 @@ struct SceneFile {
     /// For backends that take boxes only: refuses the first mesh, naming its
     /// field and file.
     void require_no_meshes(const std::string& backend) const {
-        if (!part_meshes.empty() || !environment_meshes.empty())
-            detail::refuse(part_meshes.empty() ? "environment.meshes" : "part.meshes",
-                           part_meshes.empty() ? environment_meshes[0].path : part_meshes[0].path,
-                           "cannot be used: the " + backend + " backend takes boxes only");
+        if (!part_meshes.empty() || !environment_meshes.empty()) {
+            const MeshRef& mesh = part_meshes.empty() ? environment_meshes[0] : part_meshes[0];
+            detail::refuse(mesh.field + ".path", "'" + mesh.path + "'",
+                           "cannot be used: the " + backend + " backend takes boxes only, no meshes");
+        }
     }
 
     /// The driven body: the part as a solid box of its bounding extents
@@ -501,8 +503,17 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     }
 }
 
+/// What a backend cannot take of a scene that others can (a mesh, a rotated
+/// box, a DoF projection), refused naming the member, its value and the rule.
+using SceneRestriction = std::function<void(const SceneFile&)>;
+
 /// Reads a scene from parsed JSON; `source` names the file in errors.
-[[nodiscard]] inline SceneFile read_scene(const json::Value& doc, const std::string& source) {
+/// `restriction` (the backend's, e.g. analytic::require_supported) runs once
+/// every field is valid and before the part is placed at its start and goal:
+/// a scene breaking it is refused by the rule, not by what breaking it does
+/// to the placement (a rotated wall overlapping the goal).
+[[nodiscard]] inline SceneFile read_scene(const json::Value& doc, const std::string& source,
+                                          const SceneRestriction& restriction = {}) {
     SceneFile scene;
     scene.source = source;
     std::map<std::string, std::size_t>& lines = scene.field_lines;
@@ -673,6 +684,7 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
         }
         require_positive("planner.time_rate_W", task.time_rate_W);
         task.require_poses_within_bounds();
+        if (restriction) restriction(scene);
         // The boxes alone, whatever engine the scene goes to (meshes: the
         // engine's own check when a planner is made).
         require_reachable_goal(part_overlap_depth(scene.part, task.goal.goal, scene.environment));
@@ -685,9 +697,9 @@ inline void override_member(json::Value& doc, const std::string& path, json::Val
     return scene;
 }
 
-[[nodiscard]] inline SceneFile load_scene_file(const std::string& path) {
+[[nodiscard]] inline SceneFile load_scene_file(const std::string& path, const SceneRestriction& restriction = {}) {
     try {
-        return read_scene(json::parse_file(path), path);
+        return read_scene(json::parse_file(path), path, restriction);
     } catch (const json::ParseError& e) {
         throw InvalidInput("scene_file", e.what());
     }

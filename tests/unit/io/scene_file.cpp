@@ -146,9 +146,25 @@ TEST_CASE("a malformed scene file is refused with its line") {
 
 TEST_CASE("the analytic backend refuses a scene with meshes, naming the field") {
     CHECK_THROWS_WITH_AS((void)analytic::scene_from(load_scene_file(shipped("peg-3d-mesh"))),
-                         doctest::Contains("part.meshes: value "), InvalidInput);
+                         doctest::Contains("part.meshes[0].path: value '"), InvalidInput);
     CHECK_THROWS_WITH_AS((void)analytic::scene_from(load_scene_file(shipped("peg-3d-mesh"))),
                          doctest::Contains("the analytic backend takes boxes only"), InvalidInput);
+}
+
+TEST_CASE("a backend's restriction, given to the reader, is refused by its rule before the goal's overlap") {
+    // The minimal scene's floor turned about x: a rotated box, whose top
+    // face rises to the part at the goal, 50 mm aside in y.
+    std::string text = minimal;
+    text.replace(text.find(R"("position_m": [0, 0, -0.1])"), 26,
+                 R"("position_m": [0, 0, -0.1], "rotation_rad": [0.5, 0, 0])");
+    text.replace(text.find(R"("start")"), 7, R"("goal": {"position_m": [0, 0.05, -0.05]}, "start")");
+    const json::Value doc = json::parse(text, "turned.json");
+    CHECK_THROWS_WITH_AS((void)read_scene(doc, "turned.json"), doctest::Contains("goal.position_m: value "),
+                         InvalidInput);
+    CHECK_THROWS_WITH_AS((void)read_scene(doc, "turned.json", analytic::require_supported),
+                         "aobest: environment.boxes[0].rotation_rad: value [0.5, 0, 0] cannot be used: the analytic "
+                         "backend takes axis-aligned boxes only, rotation_rad [0, 0, 0] (turned.json:4)",
+                         InvalidInput);
 }
 
 TEST_CASE("contact_spread gives each particle its own contact parameters, drawn within the bounds given") {

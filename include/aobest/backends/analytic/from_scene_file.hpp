@@ -7,32 +7,53 @@
 #include "aobest/io/scene_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace aobest::analytic {
 
-[[nodiscard]] inline PlanarBoxScene scene_from(const SceneFile& file) {
+/// What the analytic backend cannot take of a scene (SceneRestriction): a DoF
+/// projection other than "3d", meshes, a part of more than one box or off its
+/// origin, a rotated box. Each refusal names the member, its value and the rule.
+inline void require_supported(const SceneFile& file) {
+    using aobest::detail::refuse;
     if (file.task.dof != DofProjection::planar3)
-        detail::refuse("dof", std::string(to_string(file.task.dof)), "must be \"3d\" for the analytic backend");
+        refuse("dof", "\"" + std::string(to_string(file.task.dof)) + "\"",
+               "cannot be used: the analytic backend is planar, it takes \"3d\" scenes only");
     file.require_no_meshes("analytic");
+    if (file.part.size() != 1)
+        refuse("part.boxes", std::to_string(file.part.size()) + " boxes",
+               "cannot be used: the analytic backend takes a part of one box");
+    const Vector3& centre = file.part[0].pose.position;
+    if (!centre.isZero(0.0))
+        refuse("part.boxes[0].position_m",
+               "[" + aobest::detail::describe(centre.x()) + ", " + aobest::detail::describe(centre.y()) + ", " +
+                   aobest::detail::describe(centre.z()) + "]",
+               "cannot be used: the analytic backend takes the part's box at the part's origin, [0, 0, 0]");
     auto axis_aligned = [](const Box& b, const std::string& field) {
-        if (rotation_log(b.pose.orientation).norm() != 0.0)
-            detail::refuse(field + ".rotation_rad", detail::describe(rotation_log(b.pose.orientation).norm()),
-                           "must be 0: the analytic backend takes axis-aligned boxes");
+        const Vector3 r = rotation_log(b.pose.orientation);
+        if (r.norm() == 0.0) return;
+        // To six digits: read back from its quaternion, the rotation as
+        // written differs in the last bits.
+        char written[96];
+        std::snprintf(written, sizeof written, "[%.6g, %.6g, %.6g]", r.x(), r.y(), r.z());
+        refuse(field + ".rotation_rad", written,
+               "cannot be used: the analytic backend takes axis-aligned boxes only, rotation_rad [0, 0, 0]");
     };
-    if (file.part.size() != 1 || !file.part[0].pose.position.isZero(0.0))
-        detail::refuse("part.boxes", std::to_string(file.part.size()) + " boxes",
-                       "must be one box at the part's origin for the analytic backend");
     axis_aligned(file.part[0], "part.boxes[0]");
+    for (std::size_t i = 0; i < file.environment.size(); ++i)
+        axis_aligned(file.environment[i], "environment.boxes[" + std::to_string(i) + "]");
+}
+
+[[nodiscard]] inline PlanarBoxScene scene_from(const SceneFile& file) {
+    require_supported(file);
     PlanarBoxScene scene;
     scene.object_half_extents = {file.part[0].half_extents.x(), file.part[0].half_extents.z()};
     scene.inertia = file.driven_inertia();
     // The section is the plane the part moves in, y = the start's y: a box
     // beside it (the front and back walls of a hole) is not in the section.
     const double section_y = file.task.start.position.y();
-    for (std::size_t i = 0; i < file.environment.size(); ++i) {
-        const Box& b = file.environment[i];
-        axis_aligned(b, "environment.boxes[" + std::to_string(i) + "]");
+    for (const Box& b : file.environment) {
         if (!(std::abs(b.pose.position.y() - section_y) < b.half_extents.y())) continue;
         scene.obstacles.push_back({{b.pose.position.x(), b.pose.position.z()}, {b.half_extents.x(), b.half_extents.z()}});
     }

@@ -1,9 +1,10 @@
 #pragma once
-// A Simbody scene from a scene file (io/scene_file.hpp): boxes only; the
-// file's friction, and what its section `contact.simbody`
+// A Simbody scene from a scene file (io/scene_file.hpp): boxes only, no
+// contact spread (scene_restrictions.hpp); the file's friction, and what its section `contact.simbody`
 // (backends/simbody/settings.hpp) sets of the mesh densities and the
 // compliant contact, the defaults of `ContactParams` otherwise.
 
+#include "aobest/backends/simbody/scene_restrictions.hpp"
 #include "aobest/backends/simbody/settings.hpp"
 #include "aobest/backends/simbody/simbody_engine.hpp"
 #include "aobest/io/scene_file.hpp"
@@ -11,11 +12,7 @@
 namespace aobest::simbody {
 
 [[nodiscard]] inline SimbodyScene scene_from(const SceneFile& file) {
-    file.require_no_meshes("Simbody");
-    if (!file.task.contact_spread.empty())
-        detail::refuse("contact_spread", "given",
-                       "cannot be used: the Simbody backend gives every body the scene's contact (plan with "
-                       "contact spread on the bullet or analytic backend)");
+    require_supported(file);
     const SimbodySettings settings = read_settings(file);
     SimbodyScene scene;
     scene.object = file.part;
