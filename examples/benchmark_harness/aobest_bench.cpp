@@ -155,12 +155,8 @@ int run(int argc, char** argv) {
         ->check(whole_number(1))
         ->capture_default_str();
     add_choice(app, "--tree", options.reuse_tree, {{"reuse", true}, {"restart", false}}, "AO-B-EST between rounds");
-    app.add_option("--cost-at", checkpoints,
-                   "also report, at these times (e.g. 1,10), the share of queries solved and their median best cost")
-        ->type_name("LIST")
-        ->delimiter(',')
-        ->check(positive_number())
-        ->take_all();
+    add_list_option(app, "--cost-at", checkpoints, positive_number(),
+                    "also report, at these times (e.g. 1,10), the share of queries solved and their median best cost");
     app.add_option("--json", json_path, "write every query and the summary to FILE")->type_name("FILE");
     app.add_flag("--list", list, "list scenes and backends");
     add_lever_flags(app, levers);

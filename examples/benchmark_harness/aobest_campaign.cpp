@@ -381,20 +381,12 @@ int run(int argc, char** argv, const Cluster& cluster) {
     app.add_option("--eval-backend", eval_backend, "table1: the engine the plans are rolled out in")
         ->type_name("NAME")
         ->capture_default_str();
-    app.add_option("--eval-rollouts", eval_rollouts,
-                   "table1: rollouts per plan in that engine, e.g. 5,100 (the default; --quick: 5); 100 more in "
-                   "the planning engine")
-        ->type_name("LIST")
-        ->delimiter(',')
-        ->check(whole_number(1))
-        ->take_all();
-    app.add_option("--scenes", scenes,
-                   "table1: only these scenes' lines, in the table's order (default: all; a line's seeds follow "
-                   "its place among the lines planned)")
-        ->type_name("LIST")
-        ->delimiter(',')
-        ->check(one_of(table_scenes))
-        ->take_all();
+    add_list_option(app, "--eval-rollouts", eval_rollouts, whole_number(1),
+                    "table1: rollouts per plan in that engine, e.g. 5,100 (the default; --quick: 5); 100 more in "
+                    "the planning engine");
+    add_list_option(app, "--scenes", scenes, one_of(table_scenes),
+                    "table1: only these scenes' lines (of peg-5d, rail-3d, puzzle-5d, peg-5d-wide), in the table's "
+                    "order (default: all; a line's seeds follow its place among the lines planned)");
     app.add_option("--out", out,
                    "the JSON file rank 0 writes (default CAMPAIGN.json); each task is journaled to FILE.journal as "
                    "it ends (FILE.rankK.journal under mpirun)")

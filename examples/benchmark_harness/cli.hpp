@@ -20,6 +20,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -113,6 +114,57 @@ CLI::Option* add_choice(CLI::App& app, const std::string& flag, T& target,
             description)
         ->check(one_of(names))
         ->default_str(current);
+}
+
+/// The items of `value`, a comma-separated list given to `flag`, as written.
+/// Refuses an empty item (a leading, trailing or doubled comma), naming the
+/// flag, the value and the item: "1,,2" is a slip, not the list 1,2.
+[[nodiscard]] inline std::vector<std::string> list_items(const std::string& flag, const std::string& value) {
+    std::vector<std::string> items;
+    for (std::size_t start = 0;;) {
+        const std::size_t comma = value.find(',', start);
+        items.push_back(value.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (items.back().empty())
+            throw UsageError(flag + " \"" + value + "\": item " + std::to_string(items.size()) + " is empty");
+        if (comma == std::string::npos) return items;
+        start = comma + 1;
+    }
+}
+
+/// A flag taking comma-separated lists (`--cost-at 1,10`; repeated, or with
+/// several values, their items in order), read into `target` in place of its
+/// default. Each item must pass `item`; an error names the flag, the value
+/// and the item. The one reader of every list flag of the tools.
+template <class T>
+CLI::Option* add_list_option(CLI::App& app, const std::string& flag, std::vector<T>& target, CLI::Validator item,
+                             const std::string& description) {
+    return app
+        .add_option_function<std::vector<std::string>>(
+            flag,
+            [&target, flag, item](const std::vector<std::string>& values) {
+                std::vector<T> read;
+                for (const std::string& value : values) {
+                    const std::vector<std::string> items = list_items(flag, value);
+                    for (std::size_t i = 0; i < items.size(); ++i) {
+                        std::string text = items[i];
+                        if (const std::string error = item(text); !error.empty())
+                            throw UsageError(flag + " \"" + value + "\": item " + std::to_string(i + 1) + ": " + error);
+                        // The item's check has read it: the conversion cannot fail.
+                        T v{};
+                        if constexpr (std::is_same_v<T, std::string>)
+                            v = text;
+                        else if constexpr (std::is_floating_point_v<T>)
+                            v = *read_number(text);
+                        else
+                            std::from_chars(text.data(), text.data() + text.size(), v);
+                        read.push_back(v);
+                    }
+                }
+                target = std::move(read);
+            },
+            description)
+        ->type_name("LIST")
+        ->take_all();
 }
 
 /// --help with each description wrapped to the width of a terminal, beside
