@@ -45,6 +45,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/assembly/impedance.cpp
     unit/assembly/assembly_dynamics.cpp
     unit/assembly/particle_goal_ball.cpp
+    unit/assembly/goal_play.cpp
     unit/assembly/monte_carlo.cpp
     unit/assembly/bad_input.cpp
     unit/assembly/assembly_problem.cpp
@@ -78,12 +79,14 @@ set_tests_properties(static.concept_checks PROPERTIES RESOURCE_LOCK build_tree)
 
 aobest_add_test_executable(aobest-analytic-tests
     backends/analytic/conformance.cpp
-    backends/analytic/toy_peg.cpp)
+    backends/analytic/toy_peg.cpp
+    backends/analytic/goal_play.cpp)
+target_compile_definitions(aobest-analytic-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
         backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp backends/bullet/scene_fields.cpp
-        backends/bullet/robust_planning.cpp)
+        backends/bullet/robust_planning.cpp backends/bullet/goal_play.cpp)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
         AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
