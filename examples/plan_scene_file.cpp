@@ -3,38 +3,57 @@
 // (aobest-plan, in the benchmark harness, is the same with a command line,
 // a progress line and more options.)
 //
-//   aobest-plan-scene-file examples/scenes/peg-3d.json [SECONDS] [OUT_PREFIX] [robust]
+//   aobest-plan-scene-file examples/scenes/peg-3d.json [SECONDS] [OUT_PREFIX] [robust] [--strict-scene]
 //
-// plans with AO-B-EST for SECONDS (default: the file's budget), or with
+// checks the part's play at the goal against the goal ball and prints any
+// warning (docs/scene-files.md; --strict-scene: refuses the scene instead),
+// then plans with AO-B-EST for SECONDS (default: the file's budget), or with
 // `robust` the library's most robust configuration (RobustOptions::robust(),
 // 60 000 expansions: minutes), and writes OUT_PREFIX.csv (default
 // peg-3d-plan.csv): time, pose and twist of the controlled frame at 200 Hz,
 // for the robot's Cartesian impedance.
 
 #include <aobest/aobest.hpp>
+#include <aobest/assembly/goal_play.hpp>
 #include <aobest/backends/bullet/from_scene_file.hpp>
 #include <aobest/io/scene_file.hpp>
 #include <aobest/io/scene_problem.hpp>
 #include <aobest/io/trajectory_export.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 int main(int argc, char** argv) try {
-    if (argc < 2) {
-        std::fprintf(stderr, "usage: aobest-plan-scene-file SCENE.json [SECONDS] [OUT_PREFIX] [robust]\n");
+    std::vector<std::string> args(argv + 1, argv + argc);
+    const auto strict = std::find(args.begin(), args.end(), "--strict-scene");
+    const bool strict_scene = strict != args.end();
+    if (strict_scene) args.erase(strict);
+    if (args.empty()) {
+        std::fprintf(stderr, "usage: aobest-plan-scene-file SCENE.json [SECONDS] [OUT_PREFIX] [robust] [--strict-scene]\n");
         return 2;
     }
-    const aobest::SceneFile file = aobest::load_scene_file(argv[1]);
-    const std::string prefix = argc > 3 ? argv[3] : file.task.name + "-plan";
-    const bool robust = argc > 4 && std::string(argv[4]) == "robust";
+    const aobest::SceneFile file = aobest::load_scene_file(args[0]);
+    const std::string prefix = args.size() > 2 ? args[2] : file.task.name + "-plan";
+    const bool robust = args.size() > 3 && args[3] == "robust";
 
     // The model plans are judged on (the file's step) and the one the
     // planner integrates (planner.time_step_s, with the planning margins).
     const auto problem = aobest::make_problem(file, [](const aobest::SceneFile& f) {
         return aobest::bullet::BulletEngine(aobest::bullet::scene_from(f));
     });
+
+    // Where the part can rest against a wall outside the goal ball, the
+    // particles that do lie outside it: say so before spending the budget.
+    const aobest::GoalPlay play = aobest::check_goal_play(problem.judged.engine(), file.task.goal, file.task.dof);
+    for (const std::string& warning : play.warnings)
+        std::fprintf(stderr, "aobest-plan-scene-file: warning: %s\n", warning.c_str());
+    if (strict_scene && !play.warnings.empty()) {
+        std::fprintf(stderr, "aobest-plan-scene-file: --strict-scene: the goal check warns: not planned\n");
+        return 2;
+    }
 
     // AO-B-EST over N grasps drawn from the uncertainty (the paper's
     // Algorithm 2), or the robust configuration, seeded for a repeatable plan.
@@ -44,7 +63,7 @@ int main(int argc, char** argv) try {
         options.particles = file.particles;
         options.budget.time_s = file.time_budget_s;
     }
-    if (argc > 2) options.budget.time_s = std::stod(argv[2]);
+    if (args.size() > 1) options.budget.time_s = std::stod(args[1]);
     const auto result = aobest::plan_robust(problem, options, /*seed=*/1);
     if (!result.solved()) {
         std::printf("%s: no plan within %.3g s (%zu expansions)\n", file.task.name.c_str(), options.budget.time_s,

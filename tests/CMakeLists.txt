@@ -190,6 +190,29 @@ if(TARGET aobest-plan-scene-file)
             "${CMAKE_CURRENT_BINARY_DIR}/examples-plan-scene-file")
 endif()
 
+# The goal check before planning (docs/scene-files.md): a 10 mm peg in a 12 mm
+# hole with a 1 mm goal ball warns with its figures and is planned anyway;
+# --strict-scene refuses it; a shipped scene passes --strict-scene (it gives
+# no warning). tests/bad_input has the refusals of each tool.
+set(loose_fit_scene "${CMAKE_CURRENT_SOURCE_DIR}/benchmark_harness/peg-3d-12mm-hole.json")
+if(TARGET aobest-bench AND TARGET aobest::bullet)
+    aobest_add_expect_test(harness.goal_check_warns_of_a_loose_fit EXIT 0
+        MATCH "aobest-bench: warning: peg-3d-12mm-hole: the part has 2\\.00 mm of play at the goal along x \\(-1\\.00 mm/\\+1\\.00 mm\\), the goal ball is 1\\.00 mm: particles at rest against either wall lie outside it. make goal\\.radius_m larger than 1\\.00 mm or the fit tighter \\(.*peg-3d-12mm-hole\\.json:[0-9]+\\)"
+        MATCH_2 "scene peg-3d-12mm-hole, backend bullet"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene-file "${loose_fit_scene}" --backend bullet --time 0.2 --queries 1
+            --rollouts 0)
+    aobest_add_expect_test(harness.strict_scene_passes_a_shipped_scene EXIT 0 MATCH "scene peg-3d, backend bullet"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene peg-3d --backend bullet --strict-scene --time 0.2 --queries 1
+            --rollouts 0)
+endif()
+if(TARGET aobest-plan-scene-file)
+    aobest_add_expect_test(examples.plan_scene_file_strict_scene EXIT nonzero
+        MATCH "aobest-plan-scene-file: warning: the part has 2\\.00 mm of play at the goal along x"
+        MATCH_2 "--strict-scene: the goal check warns: not planned"
+        COMMAND $<TARGET_FILE:aobest-plan-scene-file> "${loose_fit_scene}" 30
+            "${CMAKE_CURRENT_BINARY_DIR}/examples-plan-scene-file-strict" --strict-scene)
+endif()
+
 # The harness, end to end: a plan made in one engine is rolled out in the
 # other, and options that cannot go together are refused by name.
 if(TARGET aobest-bench)

@@ -10,6 +10,7 @@
 // from that, so a query can be rerun alone; `--threads` only changes speed.
 
 #include "cli.hpp"
+#include "goal_check.hpp"
 #include "lever_flags.hpp"
 #include "output_file.hpp"
 #include "record_json.hpp"
@@ -159,6 +160,8 @@ int run(int argc, char** argv) {
                     "also report, at these times (e.g. 1,10), the share of queries solved and their median best cost");
     app.add_option("--json", json_path, "write every query and the summary to FILE")->type_name("FILE");
     app.add_flag("--list", list, "list scenes and backends");
+    bool strict_scene = false;
+    add_strict_scene_flag(app, strict_scene);
     add_lever_flags(app, levers);
     if (const auto preset = preset_in(argc, argv)) take_preset(*preset, options, levers);
     if (!app.read(argc, argv)) return 0;
@@ -192,6 +195,7 @@ int run(int argc, char** argv) {
     const auto runner = !scene_file.empty() ? scene_file_runner(scene_file, backend, settings)
                                             : find_scene(scene, backend, settings);
     if (!runner) throw UsageError("--scene/--backend: no scene '" + scene + "' on backend '" + backend + "' (--list)");
+    check_goal("aobest-bench", *runner, strict_scene);
     if (eval_backend.empty()) eval_backend = backend;
     if (eval_backend != backend) {
         RunnerSettings evaluation = settings;

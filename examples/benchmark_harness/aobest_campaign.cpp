@@ -14,6 +14,7 @@
 
 #include "campaign.hpp"
 #include "cli.hpp"
+#include "goal_check.hpp"
 #include "output_file.hpp"
 #include "record_json.hpp"
 
@@ -24,7 +25,9 @@
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -397,6 +400,8 @@ int run(int argc, char** argv, const Cluster& cluster) {
                  "finished one is extended");
     add_lever_flags(app, levers);
     add_preset_flag(app, "; robust's departures apply to every line but EST's, paper's Algorithm 1 to every line");
+    bool strict_scene = false;
+    add_strict_scene_flag(app, strict_scene);
     const auto preset = preset_in(argc, argv);
     if (preset) levers.take_preset(*preset);
     app.footer("The departures apply to every line but EST's (the baseline).");
@@ -456,6 +461,16 @@ int run(int argc, char** argv, const Cluster& cluster) {
         for (const auto& e : group.evaluations)
             if (registered(group.scene, e.backend) == nullptr)
                 throw UsageError("--eval-backend: no scene '" + group.scene + "' on backend '" + e.backend + "'");
+    }
+    // The goal check of each line's scene as the line plans it (with the
+    // --set members, but EST's lines without them), once each, on rank 0: a
+    // refusal there stops every rank.
+    if (cluster.root()) {
+        RunnerCache checked(campaign.name, campaign.backend, campaign.levers.overrides);
+        std::set<std::pair<std::string, bool>> seen;
+        for (const auto& group : campaign.groups)
+            if (seen.insert({group.scene, with_levers(group)}).second)
+                check_goal("aobest-campaign", checked(group.scene, campaign.backend, with_levers(group)), strict_scene);
     }
 
     Journal journal(journal_path, describe(campaign, cluster.size()), resume);

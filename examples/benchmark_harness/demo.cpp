@@ -11,8 +11,10 @@
 //   aobest-demo [--scene peg-3d] [--backend bullet] [--queries 3] [--time 20] [--rollouts 200]
 //               [--seed 1] [--threads 2] [--rate 200] [--out peg-3d-demo] [--html peg-3d-demo.html] [--fresh 50]
 //               [--preset robust]   (the second line plans with the library's named configuration)
+//               [--strict-scene]    (refuse a scene whose goal check warns, docs/scene-files.md)
 
 #include "cli.hpp"
+#include "goal_check.hpp"
 #include "lever_flags.hpp"
 #include "plan_page.hpp"
 #include "scenes.hpp"
@@ -73,6 +75,8 @@ int run(int argc, char** argv) {
     add_trajectory_flags(app, rate, prefix, "SCENE-demo");
     add_page_flags(app, html, fresh, "PREFIX.html, when three.js is there");
     add_preset_flag(app, "; the second line plans with it instead of AO-B-EST (its budget unless --time is given)");
+    bool strict_scene = false;
+    add_strict_scene_flag(app, strict_scene);
     // The two lines: EST, and AO-B-EST at N = 10 or the preset.
     QueryOptions est;
     est.planner = PlannerKind::est;
@@ -105,6 +109,7 @@ int run(int argc, char** argv) {
 
     const auto runner = find_scene(scene, backend, on_threads(threads));
     if (!runner) throw UsageError("--scene/--backend: '" + scene + "' on '" + backend + "' is not in this build");
+    check_goal("aobest-demo", *runner, strict_scene);
     std::printf("%s on %s: 10 mm peg, 10.5 mm hole, grasp noise 2.5 mm / 0.015 rad; %zu queries of %.3g s, %zu "
                 "rollouts per plan, %zu threads\n",
                 scene.c_str(), backend.c_str(), queries, time_s, rollouts, threads);

@@ -5,9 +5,14 @@
 //
 //   aobest-plan examples/scenes/peg-3d.json --backend bullet --planner ao-best
 //               --time 30 --seed 1 --threads 2 --out peg-3d-plan [--rate 200] [--rollouts 200]
-//               [--html peg-3d-plan.html --fresh 50]
+//               [--html peg-3d-plan.html --fresh 50] [--strict-scene]
+//
+// Before planning it checks the part's play at the goal against the goal
+// ball and prints any warning (docs/scene-files.md); --strict-scene refuses
+// the scene instead.
 
 #include "cli.hpp"
+#include "goal_check.hpp"
 #include "lever_flags.hpp"
 #include "plan_page.hpp"
 #include "scenes.hpp"
@@ -58,6 +63,8 @@ int run(int argc, char** argv) {
     add_trajectory_flags(app, rate, prefix, "SCENE-plan");
     add_page_flags(app, html, fresh, "");
     add_preset_flag(app, "; without it, AO-B-EST with the file's particles and budget");
+    bool strict_scene = false;
+    add_strict_scene_flag(app, strict_scene);
     LeverFlags levers;
     const auto preset = preset_in(argc, argv);
     if (preset) take_preset(*preset, options, levers);
@@ -82,6 +89,8 @@ int run(int argc, char** argv) {
     const InputFiles inputs = scene_inputs(file);
     require_writable_prefix(prefix, inputs);
     if (!html.empty()) require_writable_page(html, inputs);
+
+    check_goal("aobest-plan", *runner, strict_scene);
 
     const TerminalProgress progress;
     stop_on_interrupt();

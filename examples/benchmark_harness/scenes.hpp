@@ -11,6 +11,7 @@
 #include "query.hpp"
 
 #include <aobest/aobest.hpp>
+#include <aobest/assembly/goal_play.hpp>
 #include <aobest/backends/analytic/from_scene_file.hpp>
 #include <aobest/io/scene_file.hpp>
 
@@ -45,6 +46,10 @@ struct SceneRunner {
     std::function<PlanReplay(const std::vector<SetPointRamp>& controls, std::size_t particles, std::uint64_t seed,
                              bool nominal, std::size_t fresh, std::uint64_t fresh_seed, double rate_hz)>
         replay;
+    /// The goal check on the rollout engine (assembly/goal_play.hpp): the
+    /// part's play at the goal against the file's goal ball; a few
+    /// milliseconds, run when asked.
+    std::function<GoalPlay()> goal_play;
 };
 
 /// How a runner is built from a scene.
@@ -80,7 +85,8 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
                         Judged executing) {
     auto plan_on = std::make_shared<const Planning>(std::move(planning));
     auto run_on = std::make_shared<const Judged>(std::move(executing));
-    SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}, {}};
+    SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}, {},
+                       {}};
     runner.evaluate = [run_on, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
                                      std::uint64_t seed, EvaluationSemantics semantics) {
         return evaluate_for_task(*run_on, task, controls, rollouts, seed, semantics);
@@ -106,6 +112,7 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
         if (fresh > 0) out.fresh = trace_fresh_grasps(*run_on, task, controls, fresh, fresh_seed, rate_hz);
         return out;
     };
+    runner.goal_play = [run_on, task] { return check_goal_play(run_on->engine(), task.goal, task.dof); };
     return runner;
 }
 
@@ -119,7 +126,16 @@ SceneRunner file_runner(const SceneFile& file, const SceneFile& planning, const 
                         const std::string& backend, SceneFrom scene_from) {
     try {
         auto problem = make_problem(Engine(scene_from(file)), Engine(scene_from(planning)), file.task);
-        return make_runner(name, backend, file.task, std::move(problem.planning), std::move(problem.judged));
+        SceneRunner runner =
+            make_runner(name, backend, file.task, std::move(problem.planning), std::move(problem.judged));
+        // Each warning placed at the goal ball's line of the file, " (peg.json:41)".
+        runner.goal_play = [check = std::move(runner.goal_play),
+                            where = file.located(InvalidInput("goal.radius_m", "")).message()] {
+            GoalPlay play = check();
+            for (std::string& warning : play.warnings) warning += where;
+            return play;
+        };
+        return runner;
     } catch (const InvalidInput& e) {
         throw file.located(e);
     }
