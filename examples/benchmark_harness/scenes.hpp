@@ -46,9 +46,9 @@ struct SceneRunner {
     std::function<PlanReplay(const std::vector<SetPointRamp>& controls, std::size_t particles, std::uint64_t seed,
                              bool nominal, std::size_t fresh, std::uint64_t fresh_seed, double rate_hz)>
         replay;
-    /// The goal check on the rollout engine (assembly/goal_play.hpp): the
-    /// part's play at the goal against the file's goal ball; a few
-    /// milliseconds, run when asked.
+    /// The goal check (assembly/goal_play.hpp): the part's play at the goal
+    /// against the file's goal ball, on the scene's boxes, or on the rollout
+    /// engine where there are meshes; at most a few milliseconds, run when asked.
     std::function<GoalPlay()> goal_play;
 };
 
@@ -128,7 +128,17 @@ SceneRunner file_runner(const SceneFile& file, const SceneFile& planning, const 
         auto problem = make_problem(Engine(scene_from(file)), Engine(scene_from(planning)), file.task);
         SceneRunner runner =
             make_runner(name, backend, file.task, std::move(problem.planning), std::move(problem.judged));
-        // Each warning placed at the goal ball's line of the file, " (peg.json:41)".
+        // A scene of boxes only is measured on its boxes, exactly: every
+        // backend models them, and an engine's own measure may sample them
+        // (Simbody's, at 26 points of each part box, misses Rail's 1 mm
+        // lips). A scene with meshes, on the engine (Bullet's hulls). Each
+        // warning is placed at the goal ball's line of the file, " (peg.json:41)".
+        if (file.part_meshes.empty() && file.environment_meshes.empty())
+            runner.goal_play = [part = file.part, environment = file.environment, task = file.task] {
+                return check_goal_play(
+                    [&](const Pose& pose) { return part_overlap_depth(part, pose, environment); }, task.goal,
+                    task.dof);
+            };
         runner.goal_play = [check = std::move(runner.goal_play),
                             where = file.located(InvalidInput("goal.radius_m", "")).message()] {
             GoalPlay play = check();

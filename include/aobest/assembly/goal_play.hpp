@@ -3,8 +3,9 @@
 // pose, how far it can move along each free axis of the scene's DoF
 // projection (geometry/dof.hpp), each way, before it overlaps the
 // environment; and what that play means for the goal ball
-// (assembly/particle_goal_ball.hpp). Generic over `ContactEngine`: it needs
-// `make_world`, `reset_body` and `penetration_depth` only.
+// (assembly/particle_goal_ball.hpp). Generic over `ContactEngine` (it needs
+// `make_world`, `reset_body` and `penetration_depth` only) or any overlap
+// measure of the part at a pose.
 //
 // Why: compliant motion ends with the particles at rest against the
 // environment. Where a wall lets the part rest farther from the goal than the
@@ -40,11 +41,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdio>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace aobest {
@@ -115,18 +119,20 @@ namespace detail {
 
 }  // namespace detail
 
-/// The play at `goal.goal` along each free axis of `dof`, measured on
-/// `engine` (its environment and part). Each way is stepped outward from the
-/// goal (half the goal ball a step) up to the search range, and the first
-/// overlap found is bisected to the resolution. Deterministic; the engine's
-/// worlds are its own, so it may run beside planning.
-template <ContactEngine Engine>
-[[nodiscard]] std::vector<AxisPlay> measure_goal_play(const Engine& engine, const GoalBallParams& goal, DofProjection dof,
+/// An overlap measure of the part: `depth(pose)`, its deepest overlap with
+/// the environment (m) placed at `pose`, 0 when apart.
+template <class F>
+concept OverlapMeasure = std::invocable<F&, const Pose&> && std::convertible_to<std::invoke_result_t<F&, const Pose&>, double>;
+
+/// The play at `goal.goal` along each free axis of `dof`, measured by
+/// `depth`. Each way is stepped outward from the goal (half the goal ball a
+/// step) up to the search range, and the first overlap found is bisected to
+/// the resolution. Deterministic.
+template <OverlapMeasure Depth>
+[[nodiscard]] std::vector<AxisPlay> measure_goal_play(Depth&& depth, const GoalBallParams& goal, DofProjection dof,
                                                       const GoalPlaySearch& search = {}) {
     search.validate();
     goal.validate();
-    auto world = engine.make_world(1);
-    world.set_enabled(0, true);
     auto depth_at = [&](int axis, double displacement) {
         Pose pose = goal.goal;
         Vector3 direction = Vector3::Zero();
@@ -135,8 +141,7 @@ template <ContactEngine Engine>
             pose.position += direction;
         else
             pose.orientation = (rotation_exp(direction) * pose.orientation).normalized();
-        world.reset_body(0, pose, Twist::Zero());
-        return static_cast<double>(world.penetration_depth(0));
+        return static_cast<double>(depth(pose));
     };
     const double resting = depth_at(0, 0.0);
     const double range_m = search.range_factor * goal.approach_radius_m;
@@ -169,6 +174,21 @@ template <ContactEngine Engine>
     for (int a = 0; a < 6; ++a)
         if (axes[static_cast<std::size_t>(a)]) play.push_back({a, free_way(a, -1.0), free_way(a, +1.0)});
     return play;
+}
+
+/// As above, on `engine` (its part and environment), by its
+/// `penetration_depth`, in a world of its own: it may run beside planning.
+template <ContactEngine Engine>
+[[nodiscard]] std::vector<AxisPlay> measure_goal_play(const Engine& engine, const GoalBallParams& goal, DofProjection dof,
+                                                      const GoalPlaySearch& search = {}) {
+    auto world = engine.make_world(1);
+    world.set_enabled(0, true);
+    return measure_goal_play(
+        [&world](const Pose& pose) {
+            world.reset_body(0, pose, Twist::Zero());
+            return static_cast<double>(world.penetration_depth(0));
+        },
+        goal, dof, search);
 }
 
 /// The warnings of the rule above for `play` and the goal ball `goal`.
@@ -219,12 +239,15 @@ template <ContactEngine Engine>
     return warnings;
 }
 
-/// The play at the goal of `goal` on `engine`, and its warnings.
-template <ContactEngine Engine>
-[[nodiscard]] GoalPlay check_goal_play(const Engine& engine, const GoalBallParams& goal, DofProjection dof,
+/// The play at the goal of `goal` on `on` (a ContactEngine, or an
+/// OverlapMeasure such as the boxes' own `part_overlap_depth`), and its
+/// warnings.
+template <class On>
+    requires ContactEngine<std::remove_cvref_t<On>> || OverlapMeasure<On>
+[[nodiscard]] GoalPlay check_goal_play(On&& on, const GoalBallParams& goal, DofProjection dof,
                                        const GoalPlaySearch& search = {}) {
     GoalPlay out;
-    out.axes = measure_goal_play(engine, goal, dof, search);
+    out.axes = measure_goal_play(std::forward<On>(on), goal, dof, search);
     out.warnings = goal_play_warnings(out.axes, goal, search);
     return out;
 }

@@ -1,5 +1,6 @@
 #include "aobest/assembly/goal_play.hpp"
 #include "aobest/backends/analytic/planar_box_engine.hpp"
+#include "aobest/geometry/box_overlap.hpp"
 #include "support/analytic_fixtures.hpp"
 
 #include <doctest/doctest.h>
@@ -141,4 +142,24 @@ TEST_CASE("a rotation's warning gives its angle, its pose distance and the rotat
     CHECK(contains(warnings[0], "0.0800 rad of play at the goal about y (-0.0400 rad/+0.0400 rad)"));
     CHECK(contains(warnings[0], "2.00 mm of pose distance at goal.rotation_length_m = 0.05 m"));
     CHECK(contains(warnings[0], "goal.rotation_length_m smaller than 0.025 m"));
+}
+
+TEST_CASE("the play by an overlap measure of one's own: a square peg in a 12 mm square hole, in 5D") {
+    // The boxes' exact overlap: the peg 10 mm square, the hole's four walls
+    // 1 mm from it, its floor under the peg's bottom.
+    const std::vector<Box> peg{{Pose{}, Vector3(0.005, 0.005, 0.025)}};
+    std::vector<Box> hole;
+    for (const Vector3& at : {Vector3(-0.026, 0, 0), Vector3(0.026, 0, 0), Vector3(0, -0.026, 0), Vector3(0, 0.026, 0)})
+        hole.push_back({Pose{at, Eigen::Quaterniond::Identity()}, Vector3(0.02, 0.02, 0.03)});
+    hole.push_back({Pose{Vector3(0, 0, -0.035), Eigen::Quaterniond::Identity()}, Vector3(0.1, 0.1, 0.01)});
+    const GoalPlay check = check_goal_play([&](const Pose& pose) { return part_overlap_depth(peg, pose, hole); },
+                                           ball(0.001), DofProjection::spatial5);
+    REQUIRE(check.axes.size() == 5);
+    for (int axis : {0, 1}) {
+        CHECK(along(check.axes, axis).minus == doctest::Approx(0.001).epsilon(3e-3));
+        CHECK(along(check.axes, axis).plus == doctest::Approx(0.001).epsilon(3e-3));
+    }
+    REQUIRE(check.warnings.size() == 2);
+    CHECK(contains(check.warnings[0], "along x (-1.00 mm/+1.00 mm)"));
+    CHECK(contains(check.warnings[1], "along y (-1.00 mm/+1.00 mm)"));
 }
