@@ -13,6 +13,6 @@ const aobest::bench::BackendRegistration floor_backend{
      aobest::bench::runner_of<downstream::FloorEngine>("floor", [](const aobest::SceneFile& f) {
          return downstream::scene_from(f);
      }),
-     /*runs_shipped_scenes=*/false}};
+     /*runs_shipped_scenes=*/false, /*restrictions=*/{}}};
 
 }  // namespace
