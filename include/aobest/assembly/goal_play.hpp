@@ -11,7 +11,7 @@
 // environment. Where a wall lets the part rest farther from the goal than the
 // ball's radius, the particles that come to rest on it lie outside the ball,
 // and a plan can reach the goal only by stopping short of the wall by chance
-// (the wide peg, a hole looser than the ball). The planner would spend its
+// (a hole looser than the ball). The planner would spend its
 // budget finding that out.
 //
 // The rule. Along a free axis, one way, the wall is at distance d: the
