@@ -56,7 +56,7 @@ aobest_add_expect_test(campaign.table1_scenes EXIT 0 MATCH "table1: 2 line.s. ov
     COMMAND $<TARGET_FILE:aobest-campaign> table1 --quick --scenes peg-5d --eval-rollouts 2
         --out "${CMAKE_CURRENT_BINARY_DIR}/table1-scenes.json")
 aobest_add_expect_test(campaign.refuses_an_unknown_table1_scene EXIT nonzero
-    MATCH "--scenes: value 'peg-3d' is not one of peg-5d, rail-3d, puzzle-5d, peg-5d-wide"
+    MATCH "--scenes .peg-5d,peg-3d.: item 2: value 'peg-3d' is not one of peg-5d, rail-3d, puzzle-5d, peg-5d-wide"
     COMMAND $<TARGET_FILE:aobest-campaign> table1 --quick --scenes peg-5d,peg-3d)
 aobest_add_expect_test(campaign.refuses_scenes_outside_table1 EXIT nonzero
     MATCH "--scenes: chooses Table I's lines; campaign fig6 has its own"
