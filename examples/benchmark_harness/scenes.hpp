@@ -128,16 +128,17 @@ SceneRunner file_runner(const SceneFile& file, const SceneFile& planning, const 
         auto problem = make_problem(Engine(scene_from(file)), Engine(scene_from(planning)), file.task);
         SceneRunner runner =
             make_runner(name, backend, file.task, std::move(problem.planning), std::move(problem.judged));
-        // A scene of boxes only is measured on its boxes, exactly: every
-        // backend models them, and an engine's own measure may sample them
-        // (Simbody's, at 26 points of each part box, misses Rail's 1 mm
-        // lips). A scene with meshes, on the engine (Bullet's hulls). Each
-        // warning is placed at the goal ball's line of the file, " (peg.json:41)".
+        // A scene of boxes only is measured on its boxes, exactly: they are
+        // what every backend models (the analytic one their x-z section),
+        // and an engine's own measure may sample them (Simbody's, at 26
+        // points of each part box, misses Rail's 1 mm lips). A scene with
+        // meshes, on the engine (Bullet's hulls). Each warning is placed at
+        // the goal ball's line of the file, " (peg.json:41)".
         if (file.part_meshes.empty() && file.environment_meshes.empty())
-            runner.goal_play = [part = file.part, environment = file.environment, task = file.task] {
+            runner.goal_play = [part = file.part, environment = file.environment, goal = file.task.goal,
+                                dof = file.task.dof] {
                 return check_goal_play(
-                    [&](const Pose& pose) { return part_overlap_depth(part, pose, environment); }, task.goal,
-                    task.dof);
+                    [&](const Pose& pose) { return part_overlap_depth(part, pose, environment); }, goal, dof);
             };
         runner.goal_play = [check = std::move(runner.goal_play),
                             where = file.located(InvalidInput("goal.radius_m", "")).message()] {
