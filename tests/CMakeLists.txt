@@ -46,6 +46,7 @@ aobest_add_test_executable(aobest-unit-tests
     unit/assembly/impedance.cpp
     unit/assembly/assembly_dynamics.cpp
     unit/assembly/particle_goal_ball.cpp
+    unit/assembly/goal_play.cpp
     unit/assembly/monte_carlo.cpp
     unit/assembly/bad_input.cpp
     unit/assembly/assembly_problem.cpp
@@ -79,7 +80,9 @@ set_tests_properties(static.concept_checks PROPERTIES RESOURCE_LOCK build_tree)
 
 aobest_add_test_executable(aobest-analytic-tests
     backends/analytic/conformance.cpp
-    backends/analytic/toy_peg.cpp)
+    backends/analytic/toy_peg.cpp
+    backends/analytic/goal_play.cpp)
+target_compile_definitions(aobest-analytic-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # Mesh files (aobest::meshes, over Assimp): reading and convex pieces.
 if(TARGET aobest::meshes)
@@ -91,7 +94,7 @@ endif()
 if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
         backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp backends/bullet/scene_fields.cpp
-        backends/bullet/robust_planning.cpp)
+        backends/bullet/robust_planning.cpp backends/bullet/goal_play.cpp)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
         AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
@@ -193,6 +196,29 @@ if(TARGET aobest-plan-scene-file)
         MATCH_2 "wrote .*examples-plan-scene-file\\.csv \\([0-9]+ set points at 200 Hz\\)"
         COMMAND $<TARGET_FILE:aobest-plan-scene-file> "${PROJECT_SOURCE_DIR}/examples/scenes/peg-3d.json" 30
             "${CMAKE_CURRENT_BINARY_DIR}/examples-plan-scene-file")
+endif()
+
+# The goal check before planning (docs/scene-files.md): a 10 mm peg in a 12 mm
+# hole with a 1 mm goal ball warns with its figures and is planned anyway;
+# --strict-scene refuses it; a shipped scene passes --strict-scene (it gives
+# no warning). tests/bad_input has the refusals of each tool.
+set(loose_fit_scene "${CMAKE_CURRENT_SOURCE_DIR}/benchmark_harness/peg-3d-12mm-hole.json")
+if(TARGET aobest-bench AND TARGET aobest::bullet)
+    aobest_add_expect_test(harness.goal_check_warns_of_a_loose_fit EXIT 0
+        MATCH "aobest-bench: warning: peg-3d-12mm-hole: the part has 2\\.00 mm of play at the goal along x \\(-1\\.00 mm/\\+1\\.00 mm\\), the goal ball is 1\\.00 mm: particles at rest against either wall lie outside it. make goal\\.radius_m larger than 1\\.00 mm or the fit tighter \\(.*peg-3d-12mm-hole\\.json:[0-9]+\\)"
+        MATCH_2 "scene peg-3d-12mm-hole, backend bullet"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene-file "${loose_fit_scene}" --backend bullet --time 0.2 --queries 1
+            --rollouts 0)
+    aobest_add_expect_test(harness.strict_scene_passes_a_shipped_scene EXIT 0 MATCH "scene peg-3d, backend bullet"
+        COMMAND $<TARGET_FILE:aobest-bench> --scene peg-3d --backend bullet --strict-scene --time 0.2 --queries 1
+            --rollouts 0)
+endif()
+if(TARGET aobest-plan-scene-file)
+    aobest_add_expect_test(examples.plan_scene_file_strict_scene EXIT nonzero
+        MATCH "aobest-plan-scene-file: warning: the part has 2\\.00 mm of play at the goal along x"
+        MATCH_2 "--strict-scene: the goal check warns: not planned"
+        COMMAND $<TARGET_FILE:aobest-plan-scene-file> "${loose_fit_scene}" 30
+            "${CMAKE_CURRENT_BINARY_DIR}/examples-plan-scene-file-strict" --strict-scene)
 endif()
 
 # The harness, end to end: a plan made in one engine is rolled out in the

@@ -5,9 +5,14 @@
 //
 //   aobest-plan examples/scenes/peg-3d.json --backend bullet --planner ao-best
 //               --time 30 --seed 1 --threads 2 --out peg-3d-plan [--rate 200] [--rollouts 200]
-//               [--html peg-3d-plan.html --fresh 50]
+//               [--html peg-3d-plan.html --fresh 50] [--strict-scene]
+//
+// Before planning it checks the part's play at the goal against the goal
+// ball and prints any warning (docs/scene-files.md); --strict-scene refuses
+// the scene instead.
 
 #include "cli.hpp"
+#include "goal_check.hpp"
 #include "lever_flags.hpp"
 #include "plan_page.hpp"
 #include "scenes.hpp"
@@ -58,17 +63,24 @@ int run(int argc, char** argv) {
     add_trajectory_flags(app, rate, prefix, "SCENE-plan");
     add_page_flags(app, html, fresh, "");
     add_preset_flag(app, "; without it, AO-B-EST with the file's particles and budget");
+    bool strict_scene = false;
+    add_strict_scene_flag(app, strict_scene);
     LeverFlags levers;
     const auto preset = preset_in(argc, argv);
     if (preset) take_preset(*preset, options, levers);
     if (!app.read(argc, argv)) return 0;
     levers.apply_to(options);
 
-    const SceneFile file = load_scene_file(path);
-    if (backend.empty()) {
-        const bool boxes_only = file.part_meshes.empty() && file.environment_meshes.empty();
-        backend = file.task.dof == DofProjection::planar3 && boxes_only ? "analytic" : "bullet";
-    }
+    // The backend's restrictions as the file is read: a scene it cannot take
+    // is refused by the rule it breaks. A 3-DoF scene of boxes goes to the
+    // analytic backend by default, any other to Bullet.
+    const SceneFile file = load_scene_file(path, [&](const SceneFile& f) {
+        if (backend.empty()) {
+            const bool boxes_only = f.part_meshes.empty() && f.environment_meshes.empty();
+            backend = f.task.dof == DofProjection::planar3 && boxes_only ? "analytic" : "bullet";
+        }
+        if (const SceneRestriction restrictions = restrictions_of(backend)) restrictions(f);
+    });
     const auto runner = scene_file_runner(path, backend, on_threads(threads));
     if (!runner) throw UsageError("--backend: value '" + backend + "' is not a backend of this build");
     const std::string planner(to_string(options.planner));
@@ -81,6 +93,8 @@ int run(int argc, char** argv) {
     const InputFiles inputs = scene_inputs(file);
     require_writable_prefix(prefix, inputs);
     if (!html.empty()) require_writable_page(html, inputs);
+
+    check_goal("aobest-plan", *runner, strict_scene);
 
     const TerminalProgress progress;
     stop_on_interrupt();

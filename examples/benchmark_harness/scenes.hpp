@@ -11,6 +11,7 @@
 #include "query.hpp"
 
 #include <aobest/aobest.hpp>
+#include <aobest/assembly/goal_play.hpp>
 #include <aobest/backends/analytic/from_scene_file.hpp>
 #include <aobest/io/scene_file.hpp>
 
@@ -45,6 +46,10 @@ struct SceneRunner {
     std::function<PlanReplay(const std::vector<SetPointRamp>& controls, std::size_t particles, std::uint64_t seed,
                              bool nominal, std::size_t fresh, std::uint64_t fresh_seed, double rate_hz)>
         replay;
+    /// The goal check (assembly/goal_play.hpp): the part's play at the goal
+    /// against the file's goal ball, on the scene's boxes, or on the rollout
+    /// engine where there are meshes; at most a few milliseconds, run when asked.
+    std::function<GoalPlay()> goal_play;
 };
 
 /// How a runner is built from a scene.
@@ -80,7 +85,8 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
                         Judged executing) {
     auto plan_on = std::make_shared<const Planning>(std::move(planning));
     auto run_on = std::make_shared<const Judged>(std::move(executing));
-    SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}, {}};
+    SceneRunner runner{std::move(scene), std::move(backend), plan_on->time_step(), run_on->time_step(), {}, {}, {}, {},
+                       {}};
     runner.evaluate = [run_on, task](const std::vector<SetPointRamp>& controls, std::size_t rollouts,
                                      std::uint64_t seed, EvaluationSemantics semantics) {
         return evaluate_for_task(*run_on, task, controls, rollouts, seed, semantics);
@@ -106,6 +112,7 @@ SceneRunner make_runner(std::string scene, std::string backend, AssemblyTask tas
         if (fresh > 0) out.fresh = trace_fresh_grasps(*run_on, task, controls, fresh, fresh_seed, rate_hz);
         return out;
     };
+    runner.goal_play = [run_on, task] { return check_goal_play(run_on->engine(), task.goal, task.dof); };
     return runner;
 }
 
@@ -119,7 +126,27 @@ SceneRunner file_runner(const SceneFile& file, const SceneFile& planning, const 
                         const std::string& backend, SceneFrom scene_from) {
     try {
         auto problem = make_problem(Engine(scene_from(file)), Engine(scene_from(planning)), file.task);
-        return make_runner(name, backend, file.task, std::move(problem.planning), std::move(problem.judged));
+        SceneRunner runner =
+            make_runner(name, backend, file.task, std::move(problem.planning), std::move(problem.judged));
+        // A scene of boxes only is measured on its boxes, exactly: they are
+        // what every backend models (the analytic one their x-z section),
+        // and an engine's own measure may sample them (Simbody's, at 26
+        // points of each part box, misses Rail's 1 mm lips). A scene with
+        // meshes, on the engine (Bullet's hulls). Each warning is placed at
+        // the goal ball's line of the file, " (peg.json:41)".
+        if (file.part_meshes.empty() && file.environment_meshes.empty())
+            runner.goal_play = [part = file.part, environment = file.environment, goal = file.task.goal,
+                                dof = file.task.dof] {
+                return check_goal_play(
+                    [&](const Pose& pose) { return part_overlap_depth(part, pose, environment); }, goal, dof);
+            };
+        runner.goal_play = [check = std::move(runner.goal_play),
+                            where = file.located(InvalidInput("goal.radius_m", "")).message()] {
+            GoalPlay play = check();
+            for (std::string& warning : play.warnings) warning += where;
+            return play;
+        };
+        return runner;
     } catch (const InvalidInput& e) {
         throw file.located(e);
     }
@@ -140,6 +167,10 @@ struct Backend {
     MakeRunner make;  ///< empty where the engine was not built
     /// Whether the shipped benchmark scenes are registered on it (--list).
     bool runs_shipped_scenes = false;
+    /// What the backend cannot take of a scene (e.g. analytic::require_supported),
+    /// checked as the file is read, before the part is placed at its goal;
+    /// empty: it takes every scene.
+    SceneRestriction restrictions;
 };
 
 /// `Backend::make` for an engine whose scene `scene_from(const SceneFile&)` makes.
@@ -221,10 +252,17 @@ inline void read_backend_sections(const SceneFile& file) {
 /// A runner for a scene file on a backend, or nothing for an unknown backend.
 /// Plans at `settings.plan_time_step_s` (0: the file's `planner.time_step_s`)
 /// and rolls the plans out at the file's `time_step_s`.
+/// The restrictions of backend `name` (none for an unknown one).
+[[nodiscard]] inline SceneRestriction restrictions_of(const std::string& name) {
+    const Backend* backend = backend_registry().find(name);
+    return backend != nullptr ? backend->restrictions : SceneRestriction{};
+}
+
 [[nodiscard]] inline std::optional<SceneRunner> scene_file_runner(const std::string& path, const std::string& backend,
                                                                   const RunnerSettings& settings) {
+    const SceneRestriction restrictions = restrictions_of(backend);
     SceneFile file = [&] {
-        if (settings.overrides.empty()) return load_scene_file(path);
+        if (settings.overrides.empty()) return load_scene_file(path, restrictions);
         json::Value doc;
         try {
             doc = json::parse_file(path);
@@ -240,7 +278,7 @@ inline void read_backend_sections(const SceneFile& file) {
                 throw InvalidInput("scene_file", e.what());
             }
         }
-        return read_scene(doc, path);
+        return read_scene(doc, path, restrictions);
     }();
     file.task.assembly.threads = settings.threads;
     if (settings.without_contact_spread) file.task.contact_spread = {};
