@@ -7,15 +7,23 @@
 #include "aobest/geometry/box_overlap.hpp"
 #include "aobest/io/scene_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 namespace aobest::test {
 
-/// Every shipped scene file (examples/scenes/).
-inline constexpr std::array<const char*, 9> shipped_scene_names{
-    "peg-3d", "peg-5d", "peg-3d-wide", "peg-5d-wide", "puzzle-3d", "puzzle-5d", "rail-3d", "toy-peg", "peg-3d-mesh"};
+/// Every shipped scene file (examples/scenes/*.json), by name, sorted.
+[[nodiscard]] inline std::vector<std::string> shipped_scene_names() {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(AOBEST_SCENE_DIR))
+        if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
 
 [[nodiscard]] inline SceneFile shipped_scene_file(const std::string& name) {
     return load_scene_file(std::string(AOBEST_SCENE_DIR) + "/" + name + ".json");

@@ -22,7 +22,7 @@ GoalPlay on_bullet(const SceneFile& file) {
 }  // namespace
 
 TEST_CASE("Goal check on Bullet: no shipped scene warns") {
-    for (const std::string name : shipped_scene_names) {
+    for (const std::string& name : shipped_scene_names()) {
         CAPTURE(name);
         const SceneFile file = shipped_scene_file(name);
         const GoalPlay play = on_bullet(file);
