@@ -83,7 +83,9 @@ aobest_add_test_executable(aobest-analytic-tests
 if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
         backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp backends/bullet/scene_fields.cpp
-        backends/bullet/robust_planning.cpp)
+        backends/bullet/robust_planning.cpp backends/bullet/shapes.cpp)
+    # peg_geometry.hpp: the benchmark's peg-in-hole meshes, built in code.
+    target_include_directories(aobest-bullet-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/benchmark_harness")
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
         AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -21,11 +21,13 @@
 // and -DBT_USE_DOUBLE_PRECISION).
 
 #include "aobest/assembly/contact_engine.hpp"
+#include "aobest/backends/bullet/shapes.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
 #include "aobest/geometry/convex_piece.hpp"
 #include "aobest/geometry/dof.hpp"
 #include "aobest/geometry/pose.hpp"
+#include "aobest/geometry/triangle_mesh.hpp"
 
 #include <Eigen/SVD>
 #include <btBulletCollisionCommon.h>
@@ -49,6 +51,19 @@ struct ContactParams {
     double object_friction = 0.3;     ///< Bullet multiplies both bodies' values ...
     double environment_friction = 1.0;  ///< ... so μ = 0.3 by default
     int solver_iterations = 10;
+    /// A convex piece whose points are a box or a right circular cylinder
+    /// within `primitive_tolerance_m` becomes Bullet's btBoxShape or
+    /// btCylinderShape (`fit_primitive`, shapes.hpp): a hull pair costs GJK
+    /// with a scan of every vertex per iteration, a box pair Bullet's
+    /// box-box test. Off keeps every piece a hull.
+    bool detect_primitives = true;
+    double primitive_tolerance_m = 5e-5;  ///< half the default margin; >= 0
+    /// Hull vertices whose removal moves a piece's surface by less than this
+    /// are dropped (`simplified_hull`); 0 keeps them all.
+    double hull_simplification_m = 0.0;
+    /// Triangle meshes' internal-edge correction (off only to show what it
+    /// removes: a part sliding across a meshed face bumps on its edges).
+    bool correct_internal_edges = true;
 };
 
 struct BulletScene {
@@ -57,6 +72,10 @@ struct BulletScene {
     RigidInertia inertia;             ///< driven body: part plus robot's apparent inertia
     std::vector<Box> environment;     ///< the static geometry (boxes and pieces), not empty
     std::vector<ConvexPiece> environment_pieces;
+    /// Closed surfaces of the environment, each one static triangle mesh
+    /// (btBvhTriangleMeshShape) instead of convex pieces: a pair per part and
+    /// mesh, against only the triangles near the part, internal edges corrected.
+    std::vector<TriangleMesh> environment_meshes;
     DofProjection dof = DofProjection::spatial6;
     double time_step_s = 1e-3;
     ContactParams contact;
@@ -64,17 +83,24 @@ struct BulletScene {
     void validate() const {
         auto check_boxes = [](const std::vector<Box>& boxes, const std::vector<ConvexPiece>& pieces,
                               const std::string& name) {
-            if (boxes.empty() && pieces.empty()) detail::refuse(name, "[]", "must hold at least one box or piece");
             for (std::size_t i = 0; i < pieces.size(); ++i) check_piece(pieces[i], name + "_pieces[" + std::to_string(i) + "]");
             validate_boxes(boxes, name);
         };
+        if (object.empty() && object_pieces.empty())
+            detail::refuse("scene.object", "[]", "must hold at least one box or piece");
+        if (environment.empty() && environment_pieces.empty() && environment_meshes.empty())
+            detail::refuse("scene.environment", "[]", "must hold at least one box, piece or mesh");
         check_boxes(object, object_pieces, "scene.object");
         check_boxes(environment, environment_pieces, "scene.environment");
+        for (std::size_t i = 0; i < environment_meshes.size(); ++i)
+            check_triangle_mesh(environment_meshes[i], "scene.environment_meshes[" + std::to_string(i) + "]");
         inertia.validate("scene.inertia");
         require_positive("scene.time_step_s", time_step_s);
         require_positive("scene.contact.margin_m", contact.margin_m);
         require_non_negative("scene.contact.object_friction", contact.object_friction);
         require_non_negative("scene.contact.environment_friction", contact.environment_friction);
+        require_non_negative("scene.contact.primitive_tolerance_m", contact.primitive_tolerance_m);
+        require_non_negative("scene.contact.hull_simplification_m", contact.hull_simplification_m);
         if (contact.solver_iterations < 1)
             detail::refuse("scene.contact.solver_iterations", std::to_string(contact.solver_iterations),
                            "must be at least 1");
@@ -100,6 +126,22 @@ private:
                            "are flat: a convex piece must span a volume");
     }
 };
+
+/// How an environment's mesh files enter a Bullet scene (the scene file's
+/// `contact.bullet.environment_mesh`, "triangles" or "pieces"): each file
+/// one triangle mesh, or the convex pieces it is decomposed into.
+enum class EnvironmentMesh { triangles, pieces };
+
+/// Adds the environment's mesh files to `scene` as `how` says: `meshes`
+/// (each file's closed surface) as triangle meshes, or `pieces` (the same
+/// files' convex decomposition) as convex pieces; the other is not used.
+inline void add_environment_meshes(BulletScene& scene, EnvironmentMesh how, std::vector<TriangleMesh> meshes,
+                                   std::vector<ConvexPiece> pieces) {
+    if (how == EnvironmentMesh::triangles)
+        for (TriangleMesh& m : meshes) scene.environment_meshes.push_back(std::move(m));
+    else
+        for (ConvexPiece& p : pieces) scene.environment_pieces.push_back(std::move(p));
+}
 
 namespace internal {
 
@@ -130,28 +172,69 @@ inline std::unique_ptr<btCollisionShape> hull_shape(const std::vector<Vector3>& 
     return shape;
 }
 
-/// The shape of a list of boxes and convex pieces: one box at the identity
-/// directly (the fastest collision pairs), anything else as a compound whose
-/// children `children` keeps alive.
+/// Bullet's box or cylinder for a fitted primitive; both keep their margin
+/// inside the extents given, so the surface is where the fit says.
+inline std::unique_ptr<btCollisionShape> primitive_shape(const PrimitiveFit& fit, double margin) {
+    std::unique_ptr<btConvexInternalShape> shape;
+    if (fit.kind == PrimitiveFit::Kind::box)
+        shape = std::make_unique<btBoxShape>(to_bt(fit.half_extents));
+    else
+        shape = std::make_unique<btCylinderShapeZ>(to_bt(fit.half_extents));
+    shape->setMargin(margin);
+    return shape;
+}
+
+/// A convex piece's shape and where it sits in the piece's frame: Bullet's
+/// primitive if the piece is one within the scene's tolerance, else its hull
+/// (simplified within the scene's tolerance) at the identity.
+struct PieceShape {
+    std::unique_ptr<btCollisionShape> shape;
+    Pose offset;
+};
+
+inline PieceShape piece_shape(const ConvexPiece& piece, const ContactParams& contact) {
+    if (contact.detect_primitives)
+        if (const auto fit = fit_primitive(piece.vertices, contact.primitive_tolerance_m))
+            return {primitive_shape(*fit, contact.margin_m), fit->pose};
+    if (contact.hull_simplification_m > 0.0)
+        return {hull_shape(simplified_hull(piece.vertices, contact.hull_simplification_m), contact.margin_m), Pose{}};
+    return {hull_shape(piece.vertices, contact.margin_m), Pose{}};
+}
+
+inline bool is_identity(const Pose& p) {
+    return p.position.isZero(0.0) && p.orientation.coeffs() == Eigen::Quaterniond::Identity().coeffs();
+}
+
+/// The shape of a list of boxes and convex pieces: one box, primitive or
+/// hull at the identity directly (a compound's child pairs cost more), a
+/// single hull moved there with its points, anything else as a compound
+/// whose children `children` keeps alive.
 inline std::unique_ptr<btCollisionShape> make_shape(const std::vector<Box>& boxes,
-                                                    const std::vector<ConvexPiece>& pieces, double margin,
+                                                    const std::vector<ConvexPiece>& pieces,
+                                                    const ContactParams& contact,
                                                     std::vector<std::unique_ptr<btCollisionShape>>& children) {
+    const double margin = contact.margin_m;
     auto box_shape = [&](const Box& b) {
         auto s = std::make_unique<btBoxShape>(to_bt(b.half_extents));
         s->setMargin(margin);
         return s;
     };
-    const bool at_identity = pieces.empty() && boxes.size() == 1 && boxes[0].pose.position.isZero(0.0) &&
-                             boxes[0].pose.orientation.coeffs() == Eigen::Quaterniond::Identity().coeffs();
-    if (at_identity) return box_shape(boxes[0]);
+    if (pieces.empty() && boxes.size() == 1 && is_identity(boxes[0].pose)) return box_shape(boxes[0]);
+    if (boxes.empty() && pieces.size() == 1) {
+        ConvexPiece placed{Pose{}, {}};
+        for (const Vector3& v : pieces[0].vertices)
+            placed.vertices.push_back(pieces[0].pose.position + pieces[0].pose.orientation * v);
+        if (PieceShape one = piece_shape(placed, contact); is_identity(one.offset)) return std::move(one.shape);
+    }
     auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(boxes.size() + pieces.size()));
     for (const Box& b : boxes) {
         children.push_back(box_shape(b));
         compound->addChildShape(to_bt(b.pose), children.back().get());
     }
     for (const ConvexPiece& p : pieces) {
-        children.push_back(hull_shape(p.vertices, margin));
-        compound->addChildShape(to_bt(p.pose), children.back().get());
+        PieceShape child = piece_shape(p, contact);
+        children.push_back(std::move(child.shape));
+        compound->addChildShape(to_bt(p.pose) * to_bt(child.offset), children.back().get());
     }
     compound->setMargin(margin);
     return compound;
@@ -176,10 +259,11 @@ public:
         world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
         world_->getSolverInfo().m_numIterations = s.contact.solver_iterations;
 
-        // One static body per environment box: the broadphase culls the
-        // boxes a particle is far from, and each near pair takes Bullet's
-        // box-box algorithm (a single compound measured slower).
-        // Convex pieces likewise, one static body each.
+        // One static body per environment box: each pair takes Bullet's
+        // box-box algorithm (a single compound measured slower). At
+        // millimetre scale the broadphase culls none of them (Bullet grows
+        // AABBs by 2 cm, its tree's by 5 cm: docs/design.md). Convex pieces
+        // likewise, one static body each, as Bullet's primitive if they are one.
         auto add_static = [&](std::unique_ptr<btCollisionShape> shape, const Pose& pose) {
             environment_shapes_.push_back(std::move(shape));
             btRigidBody::btRigidBodyConstructionInfo env_info(0.0, nullptr, environment_shapes_.back().get());
@@ -189,12 +273,28 @@ public:
             world_->addRigidBody(environment_.back().get(), internal::environment_group, internal::object_group);
         };
         for (const Box& box : s.environment)
-            add_static(internal::make_shape({Box{Pose{}, box.half_extents}}, {}, s.contact.margin_m, children_),
-                       box.pose);
-        for (const ConvexPiece& piece : s.environment_pieces)
-            add_static(internal::hull_shape(piece.vertices, s.contact.margin_m), piece.pose);
+            add_static(internal::make_shape({Box{Pose{}, box.half_extents}}, {}, s.contact, children_), box.pose);
+        for (const ConvexPiece& piece : s.environment_pieces) {
+            internal::PieceShape shape = internal::piece_shape(piece, s.contact);
+            add_static(std::move(shape.shape), compose(piece.pose, shape.offset));
+        }
+        // Each mesh one static body whose contacts Bullet hands to the
+        // internal-edge callback (CF_CUSTOM_MATERIAL_CALLBACK).
+        if (!s.environment_meshes.empty() && s.contact.correct_internal_edges)
+            internal::install_internal_edge_callback();
+        for (const TriangleMesh& mesh : s.environment_meshes) {
+            meshes_.emplace_back(mesh);
+            btRigidBody::btRigidBodyConstructionInfo env_info(0.0, nullptr, meshes_.back().shape.get());
+            env_info.m_friction = s.contact.environment_friction;
+            env_info.m_startWorldTransform = internal::to_bt(mesh.pose);
+            environment_.push_back(std::make_unique<btRigidBody>(env_info));
+            if (s.contact.correct_internal_edges)
+                environment_.back()->setCollisionFlags(environment_.back()->getCollisionFlags() |
+                                                       btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+            world_->addRigidBody(environment_.back().get(), internal::environment_group, internal::object_group);
+        }
 
-        object_shape_ = internal::make_shape(s.object, s.object_pieces, s.contact.margin_m, children_);
+        object_shape_ = internal::make_shape(s.object, s.object_pieces, s.contact, children_);
         const AxisMask free = free_axes(s.dof);
         bodies_.reserve(bodies);
         for (std::size_t k = 0; k < bodies; ++k) {
@@ -325,6 +425,7 @@ private:
     std::unique_ptr<btDiscreteDynamicsWorld> world_;
     std::vector<std::unique_ptr<btCollisionShape>> children_;
     std::vector<std::unique_ptr<btCollisionShape>> environment_shapes_;
+    std::vector<internal::TriangleMeshShape> meshes_;
     std::unique_ptr<btCollisionShape> object_shape_;
     std::vector<std::unique_ptr<btRigidBody>> environment_;
     std::vector<Body> bodies_;
