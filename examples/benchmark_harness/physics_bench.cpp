@@ -2,14 +2,19 @@
 // assembly model, for N = 1 and N = 10 particles:
 //  - particle-steps per second in free space and in sliding contact,
 //  - B-EST expansions per second on the backend's peg scene,
+//  - Bullet on meshes: Peg-3D from its OBJ files (peg-3d-mesh), its block as
+//    one triangle mesh, and a round 10 mm peg (a 32-gon) in a round 10.5 mm
+//    hole (wedges or one mesh), each with Bullet's primitives fitted and
+//    without (every piece a hull), at N = 10 beside the box scene;
 //  - the share of planning time spent outside the physics step (planner
 //    overhead: impedance, cost, tree, cell map, threads);
 //  - B-EST's speed-up on two threads, against a trivially parallel loop in
 //    the same run, and the physics time that abandoning lost segments saves.
 // Each figure is the median of --repeats runs, on one thread. With --memory,
-// only the heap a B-EST tree takes per node (N = 10).
+// only the heap a B-EST tree takes per node (N = 10); with --meshes, only
+// Bullet's peg-3d rows and the mesh rows.
 //
-//   aobest-physics-bench [--seconds 3] [--repeats 3] [--memory]
+//   aobest-physics-bench [--seconds 3] [--repeats 3] [--memory | --meshes]
 
 #include "cli.hpp"
 #include "query.hpp"
@@ -18,6 +23,8 @@
 
 #include <aobest/aobest.hpp>
 #ifdef AOBEST_BENCH_WITH_BULLET
+#include "peg_geometry.hpp"
+
 #include <aobest/backends/bullet/from_scene_file.hpp>
 #endif
 #ifdef AOBEST_BENCH_WITH_SIMBODY
@@ -229,6 +236,58 @@ void memory_per_node(const char* backend, const Engine& engine, const AssemblyTa
                 10 * sizeof(Particle));
 }
 
+#ifdef AOBEST_BENCH_WITH_BULLET
+// Peg-3D from its mesh files with other geometry: the block as convex pieces
+// (the file's, or the round hole's wedges) or as one triangle mesh, the peg
+// the file's or the round 32-gon; the task and the driven inertia stay
+// Peg-3D's, so that only the contact geometry differs.
+struct MeshRow {
+    const char* name;
+    bool round, triangles, primitives;
+};
+
+bullet::BulletScene mesh_scene(const SceneFile& peg_mesh, const MeshRow& row) {
+    bullet::BulletScene scene = bullet::scene_from(peg_mesh);
+    HoleBlock block;
+    if (row.round) {
+        scene.object_pieces = {prism_peg(32, 0.005, 0.025)};
+        scene.environment_pieces = hole_block_pieces(block);
+    } else {
+        block.sides = 4;
+        block.hole_radius_m = 0.00525 * std::sqrt(2.0);
+    }
+    if (row.triangles) {
+        scene.environment_pieces.clear();
+        scene.environment_meshes = {hole_block_mesh(block)};
+    }
+    scene.contact.detect_primitives = row.primitives;
+    return scene;
+}
+
+// The mesh rows at N = 10, and each one's share of the box scene's figures
+// in this run.
+void mesh_rows(const SceneFile& peg_mesh, const Figures& boxes, double seconds, std::size_t repeats) {
+    std::printf("\nbullet on meshes, N = 10, one thread; ratio: this row over peg-3d's boxes in this run\n");
+    std::printf("%-44s %14s %14s %12s %14s %12s\n", "scene", "free steps/s", "contact st/s", "expansions/s",
+                "contact ratio", "exp. ratio");
+    const MeshRow rows[] = {
+        {"peg-3d-mesh: OBJ pieces, primitives", false, false, true},
+        {"peg-3d-mesh: OBJ pieces as hulls", false, false, false},
+        {"square hole as triangle mesh, box peg", false, true, true},
+        {"square hole as triangle mesh, hull peg", false, true, false},
+        {"round: wedges, cylinder peg", true, false, true},
+        {"round: wedges, 32-gon hull peg", true, false, false},
+        {"round: triangle mesh, cylinder peg", true, true, true},
+        {"round: triangle mesh, 32-gon hull peg", true, true, false},
+    };
+    for (const MeshRow& row : rows) {
+        const Figures f = measure(bullet::BulletEngine(mesh_scene(peg_mesh, row)), peg_mesh.task, 10, seconds, repeats);
+        std::printf("%-44s %14.3g %14.3g %12.1f %14.2f %12.2f\n", row.name, f.free_steps, f.contact_steps, f.expansions,
+                    f.contact_steps / boxes.contact_steps, f.expansions / boxes.expansions);
+    }
+}
+#endif
+
 void print(const char* backend, const char* scene, std::size_t n, const Figures& f) {
     std::printf("%-9s %-8s %3zu %14.3g %14.3g %12.1f %9.1f %%\n", backend, scene, n, f.free_steps, f.contact_steps,
                 f.expansions, 100.0 * f.overhead);
@@ -240,7 +299,7 @@ int run(int argc, char** argv) {
                     "threads' speed-up and what abandoning a doomed expansion saves; --memory: heap per tree node.");
     double seconds = 3.0;
     std::size_t repeats = 3;
-    bool memory = false;
+    bool memory = false, meshes = false;
     app.add_option("--seconds", seconds, "measuring time of each figure")
         ->type_name("S")
         ->check(positive_number())
@@ -250,6 +309,7 @@ int run(int argc, char** argv) {
         ->check(whole_number(1))
         ->capture_default_str();
     app.add_flag("--memory", memory, "only the heap per tree node");
+    app.add_flag("--meshes", meshes, "only Bullet's peg-3d rows and the mesh rows beside them");
     if (!app.read(argc, argv)) return 0;
     const analytic::ToyPeg toy = analytic::toy_peg();
     [[maybe_unused]] const SceneFile peg = load_scene_file(shipped_scene("peg-3d"));
@@ -262,6 +322,14 @@ int run(int argc, char** argv) {
     }
     std::printf("%-9s %-8s %3s %14s %14s %12s %11s\n", "backend", "scene", "N", "free steps/s", "contact st/s",
                 "expansions/s", "overhead");
+#ifdef AOBEST_BENCH_WITH_BULLET
+    if (meshes) {
+        const Figures boxes = measure(bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 10, seconds, repeats);
+        print("bullet", "peg-3d", 10, boxes);
+        mesh_rows(load_scene_file(shipped_scene("peg-3d-mesh")), boxes, seconds, repeats);
+        return 0;
+    }
+#endif
     for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
         print("analytic", "toy-peg", n, measure(analytic::PlanarBoxEngine(toy.scene), toy.task, n, seconds, repeats));
     [[maybe_unused]] Figures bullet_at[2], simbody_at[2];
@@ -279,6 +347,9 @@ int run(int argc, char** argv) {
 #endif
     std::printf("steps/s: particle-steps of 1 ms per second, one thread; overhead: planning time outside the "
                 "physics step\n");
+#ifdef AOBEST_BENCH_WITH_BULLET
+    mesh_rows(load_scene_file(shipped_scene("peg-3d-mesh")), bullet_at[1], seconds, repeats);
+#endif
 #if defined(AOBEST_BENCH_WITH_BULLET) && defined(AOBEST_BENCH_WITH_SIMBODY)
     for (const std::size_t n : {std::size_t{1}, std::size_t{10}})
         std::printf("Bullet / Simbody, N = %zu, this run: %.1fx in contact, %.1fx in free space, %.1fx expansions/s\n",
