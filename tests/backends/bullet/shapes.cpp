@@ -303,3 +303,37 @@ TEST_CASE("an environment's mesh files enter as one triangle mesh each or as the
         CHECK_NOTHROW(bullet::BulletEngine{scene});
     }
 }
+
+TEST_CASE("a hull's bounding box is its points' grown by the margin, not by Bullet's default 4 cm") {
+    // Bullet adds the margin once when it caches the box and once when asked
+    // for it; its hull computer rounds by ~1e-5 of the extent.
+    const double margin = 1e-4, slack = 2 * margin + 1e-5;
+    const auto shape = bullet::internal::hull_shape(bench::prism_peg(32, 0.005, 0.025).vertices, margin);
+    btVector3 lo, hi;
+    shape->getAabb(btTransform::getIdentity(), lo, hi);
+    CHECK(hi.x() <= 0.005 + slack);
+    CHECK(hi.z() <= 0.025 + slack);
+    CHECK(lo.z() >= -0.025 - slack);
+    CHECK(hi.z() >= 0.025);
+}
+
+TEST_CASE("Peg-3D from its OBJ files, its pieces fitted as boxes, grows the box scene's B-EST tree bit for bit") {
+    auto tree_costs = [](const SceneFile& file) {
+        AssemblyTask task = file.task;
+        task.assembly.threads = 1;
+        task.planner.threads = 1;
+        const auto dynamics = make_planning_dynamics(bullet::BulletEngine(bullet::scene_from(file)), task);
+        auto planner = make_best(dynamics, task, task.start_belief(10, 5), 5);
+        Termination stop = Termination::after_iterations(100);
+        while (!stop.reached(planner.iterations()))
+            if (planner.plan(stop).solved()) planner.restart();
+        std::vector<double> costs;
+        for (const auto& node : planner.tree().nodes()) costs.push_back(node.cost);
+        return costs;
+    };
+    const std::vector<double> boxes = tree_costs(shipped("peg-3d"));
+    const std::vector<double> meshes = tree_costs(shipped("peg-3d-mesh"));
+    REQUIRE(boxes.size() == meshes.size());
+    CHECK(boxes.size() > 50);
+    CHECK(std::memcmp(boxes.data(), meshes.data(), boxes.size() * sizeof(double)) == 0);
+}

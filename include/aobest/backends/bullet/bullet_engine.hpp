@@ -167,8 +167,11 @@ inline std::unique_ptr<btCollisionShape> hull_shape(const std::vector<Vector3>& 
                        "span less than the collision margin " + detail::describe(margin) + " m");
     auto shape = std::make_unique<btConvexHullShape>();
     for (int i = 0; i < hull.vertices.size(); ++i) shape->addPoint(hull.vertices[i], false);
-    shape->recalcLocalAabb();
+    // The margin first: the cached AABB takes the margin of the moment, and
+    // Bullet's default (4 cm) would grow it by 4 cm on every side, pairing
+    // the part with every piece of the scene in the broadphase.
     shape->setMargin(margin);
+    shape->recalcLocalAabb();
     return shape;
 }
 
