@@ -97,6 +97,19 @@ TEST_CASE("the round STL peg enters the round STL hole and reaches the goal; bes
     CHECK(beside.pose.position.z() == doctest::Approx(0.025).epsilon(0.004));
 }
 
+TEST_CASE("with contact.bullet.environment_mesh \"triangles\" the block is triangle meshes, and the peg still rests and enters") {
+    SceneFile file = shipped("peg-3d-mesh");
+    file.contact.sections["bullet"] = json::parse(R"({"margin_m": 0.0001, "environment_mesh": "triangles"})");
+    const bullet::BulletScene scene = bullet::scene_from(file);
+    CHECK(scene.environment_meshes.size() == 5);
+    CHECK(scene.environment_pieces.empty());
+    const ParticleGoalBall goal(file.task.goal);
+    CHECK(goal.reached(lowered(file, 0.0)));
+    const Particle beside = lowered(file, 0.02);
+    REQUIRE(beside.alive);
+    CHECK(beside.pose.position.z() == doctest::Approx(0.025).epsilon(0.004));
+}
+
 TEST_CASE("a mesh piece thinner than the collision margin is refused with the member and the file") {
     SceneFile file = shipped("peg-3d-mesh");
     file.contact.sections["bullet"] = json::parse(R"({"margin_m": 0.009})");

@@ -28,6 +28,9 @@ const std::vector<FieldRow<Model>> rows{
     {"contact.bullet.margin_m", "0.0002", [](const Model& m) { return m.scene().contact.margin_m; }, becomes(0.0002)},
     {"contact.bullet.solver_iterations", "20",
      [](const Model& m) { return static_cast<double>(m.scene().contact.solver_iterations); }, becomes(20.0)},
+    {"contact.bullet.environment_mesh", R"("triangles")",
+     [](const Model& m) { return static_cast<double>(m.scene().environment_meshes.size()); }, becomes(5.0),
+     {{"environment.meshes", R"([{"path": "meshes/hole-block.obj", "scale": 0.001}])"}}},
 };
 
 }  // namespace

@@ -21,6 +21,7 @@
 // and -DBT_USE_DOUBLE_PRECISION).
 
 #include "aobest/assembly/contact_engine.hpp"
+#include "aobest/backends/bullet/environment_mesh.hpp"
 #include "aobest/backends/bullet/shapes.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
@@ -126,11 +127,6 @@ private:
                            "are flat: a convex piece must span a volume");
     }
 };
-
-/// How an environment's mesh files enter a Bullet scene (the scene file's
-/// `contact.bullet.environment_mesh`, "triangles" or "pieces"): each file
-/// one triangle mesh, or the convex pieces it is decomposed into.
-enum class EnvironmentMesh { triangles, pieces };
 
 /// Adds the environment's mesh files to `scene` as `how` says: `meshes`
 /// (each file's closed surface) as triangle meshes, or `pieces` (the same

@@ -3,7 +3,9 @@
 // `contact.bullet` (backends/bullet/settings.hpp). Mesh files become convex
 // pieces (io/mesh_pieces.hpp: convex objects as they are, concave ones cut
 // into exact convex pieces), each checked against the collision margin here
-// so that a refusal names the scene-file member and the file.
+// so that a refusal names the scene-file member and the file; with
+// `contact.bullet.environment_mesh` "triangles", the environment's files
+// become static triangle meshes instead (io/mesh_file.hpp's surfaces).
 
 #include "aobest/backends/bullet/bullet_engine.hpp"
 #include "aobest/backends/bullet/settings.hpp"
@@ -49,7 +51,12 @@ namespace aobest::bullet {
         for (const Vector3& v : p.vertices) part_points.push_back(p.pose.position + p.pose.orientation * v);
     scene.inertia = file.driven_inertia(part_points);
     scene.environment = file.environment;
-    scene.environment_pieces = pieces(file.environment_meshes);
+    if (settings.environment_mesh == EnvironmentMesh::triangles) {
+        for (const MeshRef& m : file.environment_meshes)
+            for (MeshObject& object : read_mesh_file(m)) scene.environment_meshes.push_back(std::move(object.mesh));
+    } else {
+        scene.environment_pieces = pieces(file.environment_meshes);
+    }
     scene.dof = file.task.dof;
     scene.time_step_s = file.time_step_s;
     scene.contact.object_friction = file.contact.friction;  // Bullet multiplies: μ · 1

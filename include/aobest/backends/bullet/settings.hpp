@@ -5,9 +5,11 @@
 // of `ContactParams` (bullet_engine.hpp). Needs no Bullet: a tool checks the
 // section even where the backend was not built.
 
+#include "aobest/backends/bullet/environment_mesh.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/io/scene_file.hpp"
 
+#include <array>
 #include <cstddef>
 #include <optional>
 
@@ -16,6 +18,8 @@ namespace aobest::bullet {
 struct BulletSettings {
     std::optional<double> margin_m;                ///< collision margin, > 0
     std::optional<std::size_t> solver_iterations;  ///< constraint solver iterations, >= 1
+    /// The environment's mesh files as convex pieces (the default) or triangle meshes.
+    EnvironmentMesh environment_mesh = EnvironmentMesh::pieces;
 
     /// More iterations than this is a slip (a count typed for a tolerance).
     static constexpr std::size_t max_solver_iterations = 10000;
@@ -37,6 +41,9 @@ struct BulletSettings {
     read_contact_section(file, "bullet", [&](detail::ObjectReader& section) {
         section.number("margin_m", settings.margin_m);
         section.count("solver_iterations", settings.solver_iterations, BulletSettings::max_solver_iterations);
+        section.choice("environment_mesh", settings.environment_mesh,
+                       std::array{EnvironmentMesh::pieces, EnvironmentMesh::triangles},
+                       "must be \"pieces\" or \"triangles\"");
     });
     try {
         settings.validate();
