@@ -347,3 +347,12 @@ if(TARGET aobest-view AND TARGET aobest::bullet AND AOBEST_THREE_JS_DIR)
 else()
     message(STATUS "aobest: no viewer.* tests (need aobest-view with Bullet and libjs-three)")
 endif()
+
+# The shipped STL files (examples/scenes/meshes/) are what their generator
+# writes, byte for byte.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME meshes.generator_writes_the_shipped_stl_files
+        COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/meshes/generator_reproduces.py
+            ${PROJECT_SOURCE_DIR}/examples/scenes/meshes ${CMAKE_CURRENT_BINARY_DIR}/meshes-generated)
+endif()
