@@ -136,29 +136,16 @@ inline void compact_vertices(TriangleMesh& mesh) {
     mesh.vertices = std::move(kept);
 }
 
-// A closed, consistently wound surface: each directed edge once, and its
-// reverse once.
+// A closed, consistently wound surface (geometry/triangle_mesh.hpp).
 inline void require_closed(const MeshRef& ref, const MeshObject& object) {
-    std::map<std::pair<int, int>, int> directed;
-    for (const auto& t : object.mesh.triangles)
-        for (int corner = 0; corner < 3; ++corner) ++directed[{t[corner], t[(corner + 1) % 3]}];
-    std::size_t open = 0, repeated = 0;
-    const std::pair<int, int>* first = nullptr;
-    for (const auto& [edge, count] : directed) {
-        const auto reverse = directed.find({edge.second, edge.first});
-        const bool paired = reverse != directed.end() && reverse->second == 1;
-        if (count > 1 || !paired) {
-            (count > 1 ? repeated : open) += 1;
-            if (first == nullptr) first = &edge;
-        }
-    }
-    if (first == nullptr) return;
+    const EdgePairing pairing = edge_pairing(object.mesh.triangles);
+    if (pairing.closed()) return;
     const auto& v = object.mesh.vertices;
     refuse_mesh(ref, "object \"" + object.name + "\" is not a closed, consistently wound surface: " +
-                         std::to_string(open) + " edges without an opposite twin, " + std::to_string(repeated) +
-                         " used twice the same way (the first from " +
-                         describe_point(v[static_cast<std::size_t>(first->first)]) + " to " +
-                         describe_point(v[static_cast<std::size_t>(first->second)]) +
+                         std::to_string(pairing.open) + " edges without an opposite twin, " +
+                         std::to_string(pairing.repeated) + " used twice the same way (the first from " +
+                         describe_point(v[static_cast<std::size_t>(pairing.first->first)]) + " to " +
+                         describe_point(v[static_cast<std::size_t>(pairing.first->second)]) +
                          "); export the part as one closed solid");
 }
 

@@ -353,7 +353,8 @@ inline void check_triangle_mesh(const TriangleMesh& mesh, const std::string& fie
         const Vector3& v = mesh.vertices[i];
         welded[i] = first_at.try_emplace({v.x(), v.y(), v.z()}, static_cast<int>(i)).first->second;
     }
-    std::map<std::pair<int, int>, int> directed;  // edge (from, to) -> uses
+    std::vector<std::array<int, 3>> welded_triangles;
+    welded_triangles.reserve(mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const std::string name = field + ".triangles[" + std::to_string(t) + "]";
         for (const int i : mesh.triangles[t])
@@ -368,18 +369,14 @@ inline void check_triangle_mesh(const TriangleMesh& mesh, const std::string& fie
             detail::refuse(name,
                            "(" + std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c) + ")",
                            "has no area: its vertices are (nearly) on a line");
-        for (int k = 0; k < 3; ++k)
-            ++directed[{welded[static_cast<std::size_t>(mesh.triangles[t][static_cast<std::size_t>(k)])],
-                        welded[static_cast<std::size_t>(mesh.triangles[t][static_cast<std::size_t>((k + 1) % 3)])]}];
+        welded_triangles.push_back({welded[static_cast<std::size_t>(a)], welded[static_cast<std::size_t>(b)],
+                                    welded[static_cast<std::size_t>(c)]});
     }
-    for (const auto& [edge, uses] : directed) {
-        const auto reverse = directed.find({edge.second, edge.first});
-        if (uses != 1 || reverse == directed.end() || reverse->second != 1)
-            detail::refuse(field + ".triangles",
-                           "edge (" + std::to_string(edge.first) + ", " + std::to_string(edge.second) + ")",
-                           "must be shared by exactly two triangles wound opposite ways: the mesh is not a closed, "
-                           "consistently wound surface");
-    }
+    if (const EdgePairing pairing = edge_pairing(welded_triangles); !pairing.closed())
+        detail::refuse(field + ".triangles",
+                       "edge (" + std::to_string(pairing.first->first) + ", " + std::to_string(pairing.first->second) + ")",
+                       "must be shared by exactly two triangles wound opposite ways: the mesh is not a closed, "
+                       "consistently wound surface");
     if (!(enclosed_volume(mesh) > 0.0))
         detail::refuse(field + ".triangles", detail::describe(enclosed_volume(mesh)) + " m^3 enclosed",
                        "must enclose a volume: triangles are wound counter-clockwise seen from outside");
