@@ -19,8 +19,10 @@ endfunction()
 add_library(aobest_test_main OBJECT doctest_main.cpp)
 target_link_libraries(aobest_test_main PUBLIC doctest::doctest)
 
+# LABELS: the ctest labels of every test case the executable holds.
 function(aobest_add_test_executable name)
-    add_executable(${name} ${ARGN})
+    cmake_parse_arguments(arg "" "" "LABELS" ${ARGN})
+    add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
     target_link_libraries(${name} PRIVATE aobest::core aobest_test_main)
     target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -30,12 +32,17 @@ function(aobest_add_test_executable name)
         # GCC 12 reports std::string concatenation as overlapping memcpy (GCC bug 105329).
         target_compile_options(${name} PRIVATE -Wno-restrict)
     endif()
-    doctest_discover_tests(${name})
+    if(arg_LABELS)
+        doctest_discover_tests(${name} PROPERTIES LABELS "${arg_LABELS}")
+    else()
+        doctest_discover_tests(${name})
+    endif()
 endfunction()
 
 aobest_add_test_executable(aobest-unit-tests
     unit/geometry/pose.cpp
     unit/geometry/convex_decomposition.cpp
+    unit/physics/whitney.cpp
     unit/sampling/random.cpp
     unit/sampling/grid_cell_map.cpp
     unit/sampling/normal_quantile.cpp
@@ -84,6 +91,10 @@ aobest_add_test_executable(aobest-analytic-tests
     backends/analytic/goal_play.cpp)
 target_compile_definitions(aobest-analytic-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
+# The known-answer suite (backends/known_answer.hpp), one executable per
+# backend: contact experiments whose outcome physics gives.
+aobest_add_test_executable(aobest-known-answer-analytic backends/analytic/known_answer.cpp LABELS known-answer)
+
 # Mesh files (aobest::meshes, over Assimp): reading and convex pieces.
 if(TARGET aobest::meshes)
     aobest_add_test_executable(aobest-mesh-tests unit/io/mesh_file.cpp unit/io/mesh_pieces.cpp)
@@ -101,12 +112,16 @@ if(TARGET aobest::bullet)
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)
     target_compile_definitions(aobest-bullet-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
         AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+    aobest_add_test_executable(aobest-known-answer-bullet backends/bullet/known_answer.cpp LABELS known-answer)
+    target_link_libraries(aobest-known-answer-bullet PRIVATE aobest::bullet)
 endif()
 
 if(TARGET aobest::simbody)
     aobest_add_test_executable(aobest-simbody-tests backends/simbody/cxx20_headers.cpp
         backends/simbody/conformance.cpp backends/simbody/peg.cpp backends/simbody/scene_fields.cpp)
     target_link_libraries(aobest-simbody-tests PRIVATE aobest::simbody)
+    aobest_add_test_executable(aobest-known-answer-simbody backends/simbody/known_answer.cpp LABELS known-answer)
+    target_link_libraries(aobest-known-answer-simbody PRIVATE aobest::simbody)
     target_compile_definitions(aobest-simbody-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
         AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 endif()

@@ -1,0 +1,37 @@
+#include "backends/known_answer.hpp"
+
+#include "aobest/backends/bullet/bullet_engine.hpp"
+
+namespace {
+
+struct BulletFixture {
+    using engine_type = aobest::bullet::BulletEngine;
+    static constexpr const char* name = "bullet";
+
+    static engine_type planar(const aobest::known_answer::PlanarScene& s) {
+        using namespace aobest;
+        bullet::BulletScene scene;
+        scene.object = {{Pose{}, Vector3(known_answer::peg_half_width, 0.005, known_answer::peg_half_length)}};
+        scene.inertia = driven_body(solid_box(0.1, Vector3(0.01, 0.01, 0.05)), ApparentInertia{});
+        for (const known_answer::Block& b : s.blocks)
+            scene.environment.push_back({Pose{Vector3(b.centre.x(), 0.0, b.centre.y()), Eigen::Quaterniond::Identity()},
+                                         Vector3(b.half_extents.x(), 0.05, b.half_extents.y())});
+        // Bullet multiplies the two bodies' values.
+        scene.contact.object_friction = s.friction;
+        scene.contact.environment_friction = 1.0;
+        scene.dof = DofProjection::planar3;
+        return engine_type(scene);
+    }
+
+    static std::optional<aobest::known_answer::Miss> known_miss(aobest::known_answer::Experiment e, double /*friction*/) {
+        using aobest::known_answer::Experiment;
+        using aobest::known_answer::Miss;
+        // Half a unit inside the diagram's end 5 of 36 held cases creep 0.1-0.2 mm.
+        if (e == Experiment::jam) return Miss{0.944, 0.03, "held cases near the diagram's end creep"};
+        return {};
+    }
+};
+
+}  // namespace
+
+TEST_CASE_TEMPLATE_APPLY(aobest_known_answer, std::tuple<BulletFixture>);
