@@ -192,6 +192,17 @@ if(TARGET aobest-bench)
         COMMAND $<TARGET_FILE:aobest-bench> --scene toy-peg --threads 100000)
     set_tests_properties(harness.refuses_an_unwritable_json_before_planning
         harness.plan_refuses_an_unwritable_out_before_planning PROPERTIES TIMEOUT 20)
+    if(TARGET aobest::bullet)
+        # Rail-3D is planar and all boxes, but its part is four: by default
+        # it goes to Bullet, not to the analytic backend that refuses it (the
+        # --out check comes after the backend's restrictions).
+        aobest_add_expect_test(harness.plan_defaults_to_bullet_for_a_scene_the_analytic_backend_refuses EXIT nonzero
+            MATCH "--out: cannot write '/nonexistent-aobest-dir/p.csv'"
+            COMMAND $<TARGET_FILE:aobest-plan> "${PROJECT_SOURCE_DIR}/examples/scenes/rail-3d.json" --time 60
+                --out /nonexistent-aobest-dir/p)
+        set_tests_properties(harness.plan_defaults_to_bullet_for_a_scene_the_analytic_backend_refuses
+            PROPERTIES TIMEOUT 20)
+    endif()
 endif()
 
 # docs/extending.md's example: B-EST and AO-x over dynamics of one's own,

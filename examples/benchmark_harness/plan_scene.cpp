@@ -27,6 +27,19 @@ namespace {
 using namespace aobest;
 using namespace aobest::bench;
 
+/// Whether this build's analytic backend takes `file` (its restrictions pass).
+bool analytic_takes(const SceneFile& file) {
+    if (backend_registry().find("analytic") == nullptr) return false;
+    const SceneRestriction restrictions = restrictions_of("analytic");
+    if (!restrictions) return true;
+    try {
+        restrictions(file);
+        return true;
+    } catch (const InvalidInput&) {
+        return false;
+    }
+}
+
 int run(int argc, char** argv) {
     CommandLine app("aobest-plan",
                     "Plans one scene file and writes the robot-ready set-point trajectory, resampled at the "
@@ -44,7 +57,8 @@ int run(int argc, char** argv) {
     std::string html;
     std::size_t fresh = 50;
     app.add_option("SCENE.json", path, "the scene file (docs/scene-files.md)")->required();
-    app.add_option("--backend", backend, "physics backend (default: analytic for a 3-DoF scene of boxes, else bullet)")
+    app.add_option("--backend", backend, "physics backend (default: analytic for a 3-DoF scene it takes, one box for the part and "
+                   "axis-aligned boxes, else bullet)")
         ->type_name("B");
     add_choice(app, "--planner", options.planner, planner_names, "est = one nominal particle");
     app.add_option("--time", time_s,
@@ -72,13 +86,11 @@ int run(int argc, char** argv) {
     levers.apply_to(options);
 
     // The backend's restrictions as the file is read: a scene it cannot take
-    // is refused by the rule it breaks. A 3-DoF scene of boxes goes to the
-    // analytic backend by default, any other to Bullet.
+    // is refused by the rule it breaks. By default a scene the analytic
+    // backend takes (3 DoF, one box for the part, axis-aligned boxes) goes
+    // to it, any other to Bullet.
     const SceneFile file = load_scene_file(path, [&](const SceneFile& f) {
-        if (backend.empty()) {
-            const bool boxes_only = f.part_meshes.empty() && f.environment_meshes.empty();
-            backend = f.task.dof == DofProjection::planar3 && boxes_only ? "analytic" : "bullet";
-        }
+        if (backend.empty()) backend = analytic_takes(f) ? "analytic" : "bullet";
         if (const SceneRestriction restrictions = restrictions_of(backend)) restrictions(f);
     });
     const auto runner = scene_file_runner(path, backend, on_threads(threads));
