@@ -150,18 +150,35 @@ inline double largest_corner_motion(const Pose& from, const Pose& to) {
     return worst;
 }
 
+/// What a loaded peg did over a hold: how far it travelled, and how far it
+/// still moved over the hold's second half (after the load's onset, which
+/// a compliant contact takes some milliseconds to meet, has settled).
+struct Motion {
+    double travel_m = 0.0, late_m = 0.0;
+};
+
+/// Slid in: a corner travelled more than 2 mm; held: it came to rest (under
+/// 0.05 mm over the second half); else crept.
+enum class Outcome { held, crept, moved };
+inline Outcome outcome_of(const Motion& m) {
+    return m.travel_m > 2e-3 ? Outcome::moved : m.late_m < 5e-5 ? Outcome::held : Outcome::crept;
+}
+
+template <class Dynamics>
+Motion hold_and_watch(const Dynamics& dyn, const ParticleBelief& start, double seconds,
+                      typename Dynamics::Workspace& ws) {
+    const ParticleBelief half = hold(dyn, start, seconds / 2.0, ws);
+    const ParticleBelief end = hold(dyn, half, seconds / 2.0, ws);
+    return {largest_corner_motion(start.particles[0].pose, end.particles[0].pose),
+            largest_corner_motion(half.particles[0].pose, end.particles[0].pose)};
+}
+
 /// A two-point contact case of Whitney's diagram and what the engine did.
 struct JamCase {
     double friction, depth_m, force_x_N, torque_margin;  ///< margin: τ − the diagram's end, in r F_z
     bool predicted_held = false;
-    double motion_m = 0.0;  ///< the largest corner motion over the hold
+    Motion motion;
 };
-
-/// Moved: a corner travelled 2 mm; held: none 0.1 mm; between: crept.
-enum class Outcome { held, crept, moved };
-inline Outcome outcome_of(double motion_m) {
-    return motion_m < 1e-4 ? Outcome::held : motion_m > 2e-3 ? Outcome::moved : Outcome::crept;
-}
 
 }  // namespace aobest::known_answer
 
@@ -233,8 +250,8 @@ TEST_CASE_TEMPLATE_DEFINE("known answers", Fixture, aobest_known_answer) {
         // force and a torque a margin of 0.5 or 2 r F_z to either side of the
         // diagram's end (`held_torques`), and holds the set point 0.4 s. A
         // rigid part with Coulomb friction slides in (a corner travels > 2 mm)
-        // outside the held interval and stays (< 0.1 mm) inside; the score is
-        // the share of cases where the engine agrees.
+        // outside the held interval and comes to rest inside (`outcome_of`);
+        // the score is the share of cases where the engine agrees.
         const PegInSlot geometry;
         const double push_N = 10.0, unit_Nm = geometry.peg_half_width_m * push_N;
         const ImpedanceParams soft = soft_gains();
@@ -255,25 +272,26 @@ TEST_CASE_TEMPLATE_DEFINE("known answers", Fixture, aobest_known_answer) {
                     for (const double margin : {-2.0, -0.5, 0.5, 2.0}) {
                         const double torque = held->lo + margin * unit_Nm;
                         const Pose start = planar_pose(contact.centre, contact.tilt_rad);
-                        const ParticleBelief end = hold(dyn, loaded(start, force, torque, soft), 0.4, ws);
                         cases.push_back({mu, depth, fx, margin, held->holds(torque),
-                                         largest_corner_motion(start, end.particles[0].pose)});
+                                         hold_and_watch(dyn, loaded(start, force, torque, soft), 0.4, ws)});
                     }
                 }
             }
         }
         int agree = 0, clear_agree = 0, clear = 0;
         for (const JamCase& c : cases) {
-            const Outcome o = outcome_of(c.motion_m);
+            const Outcome o = outcome_of(c.motion);
             const bool agrees = c.predicted_held ? o == Outcome::held : o == Outcome::moved;
             agree += agrees;
             if (std::abs(c.torque_margin) >= 2.0) {
                 ++clear;
                 clear_agree += agrees;
             }
-            std::printf("known-answer %-8s jam case mu %.1f l %4.1f mm Fx %+4.1f N margin %+4.1f: %-5s moved %8.4f mm%s\n",
+            std::printf("known-answer %-8s jam case mu %.1f l %4.1f mm Fx %+4.1f N margin %+4.1f: %-5s travel %8.4f mm, "
+                        "late %8.5f mm%s\n",
                         Fixture::name, c.friction, 1e3 * c.depth_m, c.force_x_N, c.torque_margin,
-                        c.predicted_held ? "held" : "moves", 1e3 * c.motion_m, agrees ? "" : "  DISAGREES");
+                        c.predicted_held ? "held" : "moves", 1e3 * c.motion.travel_m, 1e3 * c.motion.late_m,
+                        agrees ? "" : "  DISAGREES");
         }
         check_figure<Fixture>(Experiment::jam, 0.0, "jamming diagram: share of cases agreeing",
                               double(agree) / double(cases.size()), 1.0, 0.0);
@@ -309,13 +327,13 @@ TEST_CASE_TEMPLATE_DEFINE("known answers", Fixture, aobest_known_answer) {
             const Pose at = squeezed.particles[0].pose;
             ParticleBelief pushed = loaded(at, Vector2(0.0, -5.0), 0.0, soft);
             pushed.particles = squeezed.particles;
-            const ParticleBelief end = hold(dyn, pushed, 0.4, ws);
-            const double motion = largest_corner_motion(at, end.particles[0].pose);
+            const Motion motion = hold_and_watch(dyn, pushed, 0.4, ws);
             const bool agrees = wedged ? outcome_of(motion) == Outcome::held : outcome_of(motion) == Outcome::moved;
             agree += agrees;
-            std::printf("known-answer %-8s wedge case l %.1f mm (mu d = %.1f mm): %-6s moved %8.4f mm%s\n",
+            std::printf("known-answer %-8s wedge case l %.1f mm (mu d = %.1f mm): %-6s travel %8.4f mm, late %8.5f mm%s\n",
                         Fixture::name, 1e3 * depth, 1e3 * mu * 2.0 * geometry.peg_half_width_m,
-                        wedged ? "stays" : "slides", 1e3 * motion, agrees ? "" : "  DISAGREES");
+                        wedged ? "stays" : "slides", 1e3 * motion.travel_m, 1e3 * motion.late_m,
+                        agrees ? "" : "  DISAGREES");
         }
         check_figure<Fixture>(Experiment::wedge, mu, "wedging: cases agreeing of 2", agree, 2.0, 0.0);
     }

@@ -16,15 +16,12 @@ struct AnalyticFixture {
         return engine_type(scene);
     }
 
-    static std::optional<aobest::known_answer::Miss> known_miss(aobest::known_answer::Experiment e, double friction) {
+    static std::optional<aobest::known_answer::Miss> known_miss(aobest::known_answer::Experiment e, double /*friction*/) {
         using aobest::known_answer::Experiment;
         using aobest::known_answer::Miss;
-        // Friction stops the slip a sub-step starts with, not the slip the
-        // applied load adds over it: a held part creeps.
-        constexpr const char* creep = "friction cancels the slip, not the load: a held part creeps";
-        if (e == Experiment::stick) return friction < 0.3 ? Miss{0.20, 0.05, creep} : Miss{0.74, 0.1, creep};
-        if (e == Experiment::jam) return Miss{0.5, 0.03, creep};   // every held case creeps in
-        if (e == Experiment::wedge) return Miss{1.0, 0.0, creep};  // the wedged peg creeps 4 mm
+        // Half a unit r F_z inside the diagram's end, at mu = 0.2 (l = 10 and
+        // 20 mm), the penalty contact lets four held cases slide in.
+        if (e == Experiment::jam) return Miss{0.944, 0.03, "held cases near the diagram's end slide in"};
         return {};
     }
 };

@@ -26,8 +26,9 @@ struct BulletFixture {
     static std::optional<aobest::known_answer::Miss> known_miss(aobest::known_answer::Experiment e, double /*friction*/) {
         using aobest::known_answer::Experiment;
         using aobest::known_answer::Miss;
-        // Half a unit inside the diagram's end 5 of 36 held cases creep 0.1-0.2 mm.
-        if (e == Experiment::jam) return Miss{0.944, 0.03, "held cases near the diagram's end creep"};
+        // Half a unit r F_z inside the diagram's end, at mu = 0.2 and l = 10 mm,
+        // three held cases still creep (0.07 mm over the hold's second half).
+        if (e == Experiment::jam) return Miss{0.958, 0.03, "held cases near the diagram's end creep"};
         return {};
     }
 };

@@ -4,7 +4,10 @@
 // (run_query through the scene registry, on one thread) for the same scene
 // files, options and seeds, and each case rejects and restarts on the way
 // (the candidates counts), so adoption, replay and AO-x with the check all
-// take part.
+// take part. The toy peg's were printed again by plan_robust when the
+// analytic engine's friction changed (it now holds a part below μ N); they
+// pin those plans from then on, and the Bullet cases still carry the
+// comparison with the harness.
 #include "aobest/aobest.hpp"
 #include "aobest/backends/analytic/from_scene_file.hpp"
 #include "aobest/backends/bullet/from_scene_file.hpp"
@@ -95,9 +98,9 @@ TEST_CASE("plan_robust makes the harness's plans on the toy peg (analytic), bit 
     const auto problem =
         make_problem(file, [](const SceneFile& f) { return analytic::PlanarBoxEngine(analytic::scene_from(f)); });
     for (const Case& c : {
-             Case{"toy-peg", PlannerKind::best, 10, 20000, 20, 0.96, 3, true, 0.8, 0, 3, true, 0x5f260cac61161113ULL},
-             Case{"toy-peg", PlannerKind::ao_best, 10, 20000, 20, 0.96, 3, true, 0.8, 0, 7, true, 0x67b8cdc42c0b4789ULL},
-             Case{"toy-peg", PlannerKind::best, 10, 20000, 20, 0.96, 0, false, 0.0, 0, 2, true, 0x14f841aa740303f7ULL},
+             Case{"toy-peg", PlannerKind::best, 10, 20000, 20, 0.96, 3, true, 0.8, 0, 2, true, 0x3030224666a352d7ULL},
+             Case{"toy-peg", PlannerKind::ao_best, 10, 20000, 20, 0.96, 3, true, 0.8, 0, 5, true, 0x652ec146a45b605bULL},
+             Case{"toy-peg", PlannerKind::best, 10, 20000, 20, 0.96, 0, false, 0.0, 0, 5, true, 0xa13e6d6e54e13a93ULL},
          })
         check_case(problem, c);
 }

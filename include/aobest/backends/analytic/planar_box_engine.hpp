@@ -11,8 +11,10 @@
 //  - the normal is the exit direction of least depth d; normal force
 //    f_n = max(0, k d - c v_n), with c set for the damping ratio ζ_c at the
 //    contact's effective mass;
-//  - Coulomb friction at the velocity level: the tangential force that would
-//    stop the contact point's sliding within one sub-step, capped at μ f_n.
+//  - Coulomb friction at the velocity level: the tangential forces that stop
+//    the contact points' sliding at the sub-step's end, the applied wrench
+//    and the normal forces included (projected Gauss-Seidel over the
+//    contacts), each capped at μ f_n.
 // The impedance wrench is held over the sub-steps of a step (it is soft on
 // the time scale of a step; the contact is what needs the sub-steps).
 // Everything is fixed-step and branch-deterministic: same inputs, same bits.
@@ -256,34 +258,60 @@ private:
         return std::max(0.0, b.stiffness * c.depth - damping * vn);
     }
 
+    // One contact's friction within a sub-step: where it acts, its
+    // direction, its cone μ f_n, its effective mass and the force so far.
+    struct FrictionRow {
+        Vector2 r, t;
+        double limit = 0, mass = 0, force = 0;
+    };
+    /// Two contacts that squeeze the part (a wedged peg) need some twenty
+    /// sweeps to settle; most sub-steps stop after a few.
+    static constexpr int friction_sweeps = 32;
+
     void substep(Body& b, double h) {
         const PlanarBoxScene& s = *scene_;
         const double m = s.inertia.mass_kg;
         const double inertia = s.inertia.principal_inertia_kgm2[1];
-        double fx = b.fx;
-        double fz = b.fz;
-        double torque = b.torque;
+        double vx = b.vx, vz = b.vz, omega = b.omega;
+        auto push = [&](const Vector2& r, const Vector2& f) {
+            vx += h * f.x() / m;
+            vz += h * f.y() / m;
+            omega += h * (r.y() * f.x() - r.x() * f.y()) / inertia;
+        };
+        push(Vector2::Zero(), Vector2(b.fx, b.fz));
+        omega += h * b.torque / inertia;
+        // The applied wrench and the penalty's normal forces give the
+        // velocities the sub-step would end with; friction then takes, by
+        // projected Gauss-Seidel over the contacts, the forces that stop the
+        // contact points' sliding at the sub-step's end, each within its cone
+        // |f_t| <= μ f_n (Coulomb). Stopping only the slip a sub-step starts
+        // with let the load slide a held part on (the known-answer suite's
+        // stick and jamming cases).
         contacts_.clear();
         for_each_contact(b, [&](const Contact& c) { contacts_.push_back(c); });
-        const auto count = static_cast<double>(contacts_.size());
+        rows_.clear();
         for (const Contact& c : contacts_) {
             const Vector2 r(c.point.x() - b.x, c.point.y() - b.z);
-            const Vector2 v = point_velocity(b, r);
+            const double fn = normal_force(b, c, r, point_velocity(b, r));
+            push(r, fn * c.normal);
             const Vector2 t(-c.normal.y(), c.normal.x());
-            const double fn = normal_force(b, c, r, v);
-            // Friction shares the stopping force among simultaneous contacts
-            // so that together they do not reverse the sliding.
-            const double vt = v.dot(t);
-            const double stop_slip = effective_mass(r, t) * std::abs(vt) / (h * count);
-            const double ft = -std::copysign(std::min(b.friction * fn, stop_slip), vt);
-            const Vector2 f = fn * c.normal + ft * t;
-            fx += f.x();
-            fz += f.y();
-            torque += r.y() * f.x() - r.x() * f.y();
+            rows_.push_back({r, t, b.friction * fn, effective_mass(r, t), 0.0});
         }
-        b.vx += h * fx / m;
-        b.vz += h * fz / m;
-        b.omega += h * torque / inertia;
+        for (int sweep = 0; sweep < friction_sweeps && !rows_.empty(); ++sweep) {
+            double largest_change = 0.0, largest_limit = 0.0;
+            for (FrictionRow& row : rows_) {
+                const double vt = Vector2(vx + omega * row.r.y(), vz - omega * row.r.x()).dot(row.t);
+                const double total = std::clamp(row.force - row.mass * vt / h, -row.limit, row.limit);
+                push(row.r, (total - row.force) * row.t);
+                largest_change = std::max(largest_change, std::abs(total - row.force));
+                largest_limit = std::max(largest_limit, row.limit);
+                row.force = total;
+            }
+            if (largest_change <= 1e-9 * largest_limit) break;
+        }
+        b.vx = vx;
+        b.vz = vz;
+        b.omega = omega;
         b.x += h * b.vx;
         b.z += h * b.vz;
         b.theta += h * b.omega;
@@ -292,6 +320,7 @@ private:
     std::shared_ptr<const PlanarBoxScene> scene_;
     std::vector<Body> bodies_;
     std::vector<Contact> contacts_;  // scratch of one sub-step, reused
+    std::vector<FrictionRow> rows_;  // likewise
 };
 
 class PlanarBoxEngine {
