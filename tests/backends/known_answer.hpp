@@ -24,6 +24,7 @@
 // with Coulomb friction does.
 
 #include "aobest/aobest.hpp"
+#include "aobest/geometry/box.hpp"
 #include "support/whitney.hpp"
 
 #include <doctest/doctest.h>
@@ -60,6 +61,24 @@ struct Miss {
     double tolerance = 0.0;
     const char* why = "";
 };
+
+/// The peg's driven body: the 0.1 kg part with the robot's apparent inertia.
+inline RigidInertia peg_inertia() {
+    return driven_body(solid_box(0.1, Vector3(2.0 * peg_half_width, 0.01, 2.0 * peg_half_length)), ApparentInertia{});
+}
+
+/// The peg as one box, for the 3-D engines (10 mm in y).
+inline Box peg_box() { return {Pose{}, Vector3(peg_half_width, 0.005, peg_half_length)}; }
+
+/// The blocks as boxes `half_depth_y_m` deep either side of the plane, for
+/// the 3-D engines.
+inline std::vector<Box> blocks_as_boxes(const std::vector<Block>& blocks, double half_depth_y_m) {
+    std::vector<Box> boxes;
+    for (const Block& b : blocks)
+        boxes.push_back({Pose{Vector3(b.centre.x(), 0.0, b.centre.y()), Eigen::Quaterniond::Identity()},
+                         Vector3(b.half_extents.x(), half_depth_y_m, b.half_extents.y())});
+    return boxes;
+}
 
 /// A wide floor whose top is z = 0.
 inline Block floor_block() { return {Vector2(0.0, -0.05), Vector2(0.2, 0.05)}; }

@@ -10,7 +10,7 @@ struct AnalyticFixture {
         using namespace aobest;
         analytic::PlanarBoxScene scene;
         scene.object_half_extents = {known_answer::peg_half_width, known_answer::peg_half_length};
-        scene.inertia = driven_body(solid_box(0.1, Vector3(0.01, 0.01, 0.05)), ApparentInertia{});
+        scene.inertia = known_answer::peg_inertia();
         for (const known_answer::Block& b : s.blocks) scene.obstacles.push_back({b.centre, b.half_extents});
         scene.contact.friction = s.friction;
         return engine_type(scene);

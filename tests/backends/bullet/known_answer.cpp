@@ -11,11 +11,9 @@ struct BulletFixture {
     static engine_type planar(const aobest::known_answer::PlanarScene& s) {
         using namespace aobest;
         bullet::BulletScene scene;
-        scene.object = {{Pose{}, Vector3(known_answer::peg_half_width, 0.005, known_answer::peg_half_length)}};
-        scene.inertia = driven_body(solid_box(0.1, Vector3(0.01, 0.01, 0.05)), ApparentInertia{});
-        for (const known_answer::Block& b : s.blocks)
-            scene.environment.push_back({Pose{Vector3(b.centre.x(), 0.0, b.centre.y()), Eigen::Quaterniond::Identity()},
-                                         Vector3(b.half_extents.x(), 0.05, b.half_extents.y())});
+        scene.object = {known_answer::peg_box()};
+        scene.inertia = known_answer::peg_inertia();
+        scene.environment = known_answer::blocks_as_boxes(s.blocks, 0.05);
         // Bullet multiplies the two bodies' values.
         scene.contact.object_friction = s.friction;
         scene.contact.environment_friction = 1.0;

@@ -3,6 +3,7 @@
 #include "aobest/aobest.hpp"
 #include "aobest/backends/bullet/from_scene_file.hpp"
 #include "aobest/io/scene_file.hpp"
+#include "support/lowered_peg.hpp"
 
 #include <doctest/doctest.h>
 
@@ -12,26 +13,11 @@ using namespace aobest;
 
 namespace {
 
-using BulletDynamics = AssemblyDynamics<bullet::BulletEngine>;
-
 SceneFile shipped(const std::string& name) { return load_scene_file(std::string(AOBEST_SCENE_DIR) + "/" + name + ".json"); }
 
-// The nominal peg after the set point has moved down 40 mm at 20 mm/s from
-// (x, 0, 40 mm) and held still for 0.5 s.
+// Lowered as the other peg-in-hole tests lower it (support/lowered_peg.hpp).
 Particle lowered(const SceneFile& file, double x) {
-    const BulletDynamics dynamics(bullet::BulletEngine(bullet::scene_from(file)), file.task.assembly);
-    Pose start = file.task.start;
-    start.position.x() = x;
-    ParticleBelief belief = nominal_start_belief(start), next;
-    auto ws = dynamics.make_workspace();
-    Twist down = Twist::Zero();
-    down[2] = -0.02;
-    for (const SetPointRamp& u : {SetPointRamp{down, 0.1}, SetPointRamp{down, 1.9}, SetPointRamp{Twist::Zero(), 0.1},
-                                  SetPointRamp{Twist::Zero(), 0.5}}) {
-        dynamics.propagate(belief, u, next, ws);
-        std::swap(belief, next);
-    }
-    return belief.particles[0];
+    return test::lowered(bullet::scene_from(file), file.task, x);
 }
 
 }  // namespace

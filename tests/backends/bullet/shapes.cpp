@@ -4,6 +4,7 @@
 #include "aobest/aobest.hpp"
 #include "aobest/backends/bullet/from_scene_file.hpp"
 #include "aobest/io/scene_file.hpp"
+#include "support/lowered_peg.hpp"
 #include "peg_geometry.hpp"
 
 #include <doctest/doctest.h>
@@ -18,8 +19,6 @@
 using namespace aobest;
 
 namespace {
-
-using BulletDynamics = AssemblyDynamics<bullet::BulletEngine>;
 
 SceneFile shipped(const std::string& name) { return load_scene_file(std::string(AOBEST_SCENE_DIR) + "/" + name + ".json"); }
 
@@ -44,23 +43,7 @@ bullet::BulletScene square_hole_mesh_scene(const SceneFile& boxes) {
     return scene;
 }
 
-// The nominal peg after the set point has moved down 40 mm at 20 mm/s from
-// (x, 0, 40 mm) and held still for 0.5 s.
-Particle lowered(const bullet::BulletScene& scene, const AssemblyTask& task, double x) {
-    const BulletDynamics dynamics(bullet::BulletEngine(scene), task.assembly);
-    Pose start = task.start;
-    start.position.x() = x;
-    ParticleBelief belief = nominal_start_belief(start), next;
-    auto ws = dynamics.make_workspace();
-    Twist down = Twist::Zero();
-    down[2] = -0.02;
-    for (const SetPointRamp& u : {SetPointRamp{down, 0.1}, SetPointRamp{down, 1.9}, SetPointRamp{Twist::Zero(), 0.1},
-                                  SetPointRamp{Twist::Zero(), 0.5}}) {
-        dynamics.propagate(belief, u, next, ws);
-        std::swap(belief, next);
-    }
-    return belief.particles[0];
-}
+using test::lowered;
 
 // A 10 x 10 x 50 mm peg pressed down with 5 N on a floor whose top is
 // z = 0, its orientation held by a torque spring, pushed along x at 20 mm/s

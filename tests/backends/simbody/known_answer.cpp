@@ -11,12 +11,10 @@ struct SimbodyFixture {
     static engine_type planar(const aobest::known_answer::PlanarScene& s) {
         using namespace aobest;
         simbody::SimbodyScene scene;
-        scene.object = {{Pose{}, Vector3(known_answer::peg_half_width, 0.005, known_answer::peg_half_length)}};
-        scene.inertia = driven_body(solid_box(0.1, Vector3(0.01, 0.01, 0.05)), ApparentInertia{});
-        // 2 cm in y, not the others' 10 cm: Simbody meshes every face.
-        for (const known_answer::Block& b : s.blocks)
-            scene.environment.push_back({Pose{Vector3(b.centre.x(), 0.0, b.centre.y()), Eigen::Quaterniond::Identity()},
-                                         Vector3(b.half_extents.x(), 0.02, b.half_extents.y())});
+        scene.object = {known_answer::peg_box()};
+        scene.inertia = known_answer::peg_inertia();
+        // 2 cm in y, not Bullet's 10 cm: Simbody meshes every face.
+        scene.environment = known_answer::blocks_as_boxes(s.blocks, 0.02);
         scene.contact.friction = s.friction;
         scene.dof = DofProjection::planar3;
         return engine_type(scene);

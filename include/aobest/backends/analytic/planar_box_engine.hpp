@@ -290,21 +290,22 @@ private:
         contacts_.clear();
         for_each_contact(b, [&](const Contact& c) { contacts_.push_back(c); });
         rows_.clear();
+        double largest_limit = 0.0;
         for (const Contact& c : contacts_) {
             const Vector2 r(c.point.x() - b.x, c.point.y() - b.z);
             const double fn = normal_force(b, c, r, point_velocity(b, r));
             push(r, fn * c.normal);
             const Vector2 t(-c.normal.y(), c.normal.x());
             rows_.push_back({r, t, b.friction * fn, effective_mass(r, t), 0.0});
+            largest_limit = std::max(largest_limit, b.friction * fn);
         }
         for (int sweep = 0; sweep < friction_sweeps && !rows_.empty(); ++sweep) {
-            double largest_change = 0.0, largest_limit = 0.0;
+            double largest_change = 0.0;
             for (FrictionRow& row : rows_) {
                 const double vt = Vector2(vx + omega * row.r.y(), vz - omega * row.r.x()).dot(row.t);
                 const double total = std::clamp(row.force - row.mass * vt / h, -row.limit, row.limit);
                 push(row.r, (total - row.force) * row.t);
                 largest_change = std::max(largest_change, std::abs(total - row.force));
-                largest_limit = std::max(largest_limit, row.limit);
                 row.force = total;
             }
             if (largest_change <= 1e-9 * largest_limit) break;
