@@ -176,6 +176,7 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
     out.push_back(static_cast<double>(q.planning_grasps.size()));
     for (const Pose& g : q.planning_grasps) pack_pose(out, g);
     out.insert(out.end(), {q.held_out_success, static_cast<double>(q.candidates), q.held_out_passed ? 1.0 : 0.0});
+    out.push_back(static_cast<double>(e.guarded));  // last: a journal written before guarded moves still reads
     return out;
 }
 
@@ -215,6 +216,7 @@ inline void pack_pose(std::vector<double>& out, const Pose& p) {
     r.held_out_success = next();
     r.candidates = count();
     r.held_out_passed = next() != 0.0;
+    if (i < in.size()) e.guarded = count();
     return r;
 }
 

@@ -21,12 +21,15 @@ static_assert(CellMap<GridCellMap6, ParticleBelief::projection_type>);
 static_assert(FeasiblePlanner<AssemblyBest<AnalyticDynamics>>);
 static_assert(StoppingSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
 static_assert(ApproachableGoal<ParticleGoalBall, ParticleBelief>);
+static_assert(TargetGoal<ParticleGoalBall, ParticleBelief>);
 static_assert(!StoppingSampler<at::Sampler, at::Belief, at::Control>);
 static_assert(!HoldingSampler<at::Sampler, at::Belief, at::Control>);
 static_assert(!ApproachableGoal<at::Goal, at::Belief>);
+static_assert(!TargetGoal<at::Goal, at::Belief>);
 // The refinements B-EST uses when they are there: the shipped types model
 // them, the minimal archetypes (plain Algorithm 1) do not.
 static_assert(AbandoningDynamics<AnalyticDynamics>);
+static_assert(GuardedDynamics<AnalyticDynamics>);
 static_assert(PoolDynamics<AnalyticDynamics>);
 static_assert(SteeringSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
 static_assert(ShortcutSampler<PiecewiseLinearVelocity, ParticleBelief, SetPointRamp>);
@@ -35,6 +38,7 @@ static_assert(RefiningPlanner<AssemblyBest<AnalyticDynamics>>);
 static_assert(SpreadBelief<ParticleBelief>);
 static_assert(SpreadCellMap<GridCellMap6, ParticleBelief::projection_type>);
 static_assert(!AbandoningDynamics<at::Dynamics>);
+static_assert(!GuardedDynamics<at::Dynamics>);
 static_assert(!PoolDynamics<at::Dynamics>);
 static_assert(!SteeringSampler<at::Sampler, at::Belief, at::Control>);
 static_assert(!ShortcutSampler<at::Sampler, at::Belief, at::Control>);

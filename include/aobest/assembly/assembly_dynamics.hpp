@@ -165,6 +165,8 @@ public:
         std::size_t bodies_per_world_ = 0;
         std::vector<SetPoint> set_points_;   // per step of the current segment, knots included
         std::vector<double> rates_;          // particle-major: rates_[i * steps + k]
+        std::vector<double> forces_;         // with a guard, particle-major: |f| of h, forces_[i * steps + k]
+        std::vector<std::size_t> chunk_steps_;  // with a guard, per chunk: the steps it evaluated before stopping
         std::vector<std::size_t> removed_at_;  // step of removal, `steps + 1` if never
         bool as_executed_ = false;
         std::vector<WrenchPeak> peaks_;        // per particle, while as executed
@@ -216,7 +218,13 @@ public:
     /// As above, but stops the segment at the first step after which the
     /// child breaks `limits` for certain (models `AbandoningDynamics`): more
     /// particles removed than `limits.min_alive` allows, or a lower bound of
-    /// the segment cost at `limits.max_cost`.
+    /// the segment cost at `limits.max_cost`. With `limits.guard_force`, also
+    /// the guard's step (models `GuardedDynamics`): the first step at which
+    /// the mean |f| of h over the particles alive there rose to the guard
+    /// from below it, among the steps every particle chunk simulated. A
+    /// segment abandoned on several threads stops where their timing has
+    /// it: a caller that needs the guard deterministic asks for it without
+    /// `min_alive` and `max_cost` (B-EST does).
     SegmentOutcome propagate(const ParticleBelief& from, const SetPointRamp& control, ParticleBelief& to,
                              Workspace& ws, const SegmentLimits& limits) const {
         require_finite_entries("control.end_twist", control.end_twist);
@@ -248,6 +256,8 @@ public:
         }
         ws.rates_.assign(n * steps, 0.0);
         ws.removed_at_.assign(n, steps + 1);
+        const bool guarded = limits.guard_force > 0.0;
+        if (guarded) ws.forces_.assign(n * steps, 0.0);
         if (ws.tracing_) {
             ws.trace_.assign(n * (steps + 1), StepTrace{});
             for (std::size_t i = 0; i < n; ++i)
@@ -258,14 +268,16 @@ public:
         const std::size_t per_chunk = (n + chunks - 1) / std::max<std::size_t>(chunks, 1);
         ensure_worlds(ws, chunks, per_chunk);
         SegmentWatch watch(limits, alive_at_start, engine_.time_step(), cost_.time_rate());
+        ws.chunk_steps_.assign(chunks, 0);
         ws.run(chunks, [&](std::size_t chunk) {
             const std::size_t first = chunk * per_chunk;
             const std::size_t last = std::min(n, first + per_chunk);
-            simulate_chunk(ws.worlds_[chunk], first, last, steps, ws, to, watch);
+            ws.chunk_steps_[chunk] = simulate_chunk(ws.worlds_[chunk], first, last, steps, ws, to, watch, guarded);
         });
 
         for (std::size_t i = 0; i < n; ++i)
             if (from.particles[i].alive && !to.particles[i].alive) ++outcome.removed;
+        if (guarded) outcome.guard_step = guard_step(from, steps, ws, limits.guard_force);
         if (watch.abandoned()) {
             outcome.abandoned = true;
             return outcome;
@@ -285,6 +297,21 @@ public:
         to.set_point = ws.set_points_[steps];
         to.time_s = from.time_s + static_cast<double>(steps) * dt;
         return outcome;
+    }
+
+    /// The first `steps` steps of `control` from `from` as a control of
+    /// their own (models `GuardedDynamics`): the ramp toward the twist it
+    /// reaches there. Its set points agree with the first `steps` of the
+    /// whole ramp to rounding.
+    [[nodiscard]] SetPointRamp truncated(const ParticleBelief& from, const SetPointRamp& control,
+                                         std::size_t steps) const {
+        const std::size_t whole = steps_of(control.duration_s);
+        if (steps == 0 || steps > whole)
+            detail::refuse("truncated.steps", std::to_string(steps),
+                           "must be in 1 … " + std::to_string(whole) + ", the steps of the control");
+        const double share = static_cast<double>(steps) / static_cast<double>(whole);
+        return {from.set_point.twist + (control.end_twist - from.set_point.twist) * share,
+                static_cast<double>(steps) * engine_.time_step()};
     }
 
     /// Refuses a start belief with a particle inside the environment
@@ -393,8 +420,34 @@ private:
         std::atomic<bool> abandoned_{false};
     };
 
-    void simulate_chunk(typename Engine::world_type& world, std::size_t first, std::size_t last, std::size_t steps,
-                        Workspace& ws, ParticleBelief& to, SegmentWatch& watch) const {
+    // The guard's step (see propagate): over the steps every chunk evaluated.
+    [[nodiscard]] static std::size_t guard_step(const ParticleBelief& from, std::size_t steps, const Workspace& ws,
+                                                double guard_force) {
+        const std::size_t evaluated = std::min(steps, *std::min_element(ws.chunk_steps_.begin(), ws.chunk_steps_.end()));
+        const std::size_t n = from.particle_count();
+        bool below = false;
+        for (std::size_t k = 0; k < evaluated; ++k) {
+            double sum = 0.0;
+            std::size_t alive = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!from.particles[i].alive || ws.removed_at_[i] <= k) continue;
+                sum += ws.forces_[i * steps + k];
+                ++alive;
+            }
+            if (alive == 0) return 0;
+            const bool reached = sum >= guard_force * static_cast<double>(alive);
+            if (reached && below && k > 0) return k;
+            below = !reached;
+        }
+        return 0;
+    }
+
+    // Returns how many of the steps 0 … steps - 1 it evaluated: all of them
+    // unless the segment was abandoned (a chunk whose particles were all
+    // removed counts as complete: removed particles leave the guard's mean).
+    std::size_t simulate_chunk(typename Engine::world_type& world, std::size_t first, std::size_t last,
+                               std::size_t steps, Workspace& ws, ParticleBelief& to, SegmentWatch& watch,
+                               bool guarded) const {
         const std::size_t capacity = ws.bodies_per_world_;
         for (std::size_t body = 0; body < capacity; ++body) {
             const std::size_t i = first + body;
@@ -434,12 +487,14 @@ private:
                 if (k == steps) continue;  // the end knot is checked, not stepped
                 const double rate = cost_.particle_rate(e.sample);
                 ws.rates_[i * steps + k] = rate;
+                if (guarded) ws.forces_[i * steps + k] = e.sample.wrench.head<3>().norm();
                 rate_sum += rate;
                 world.apply_wrench(i - first, Impedance::body_wrench(e));
             }
             watch.count_removals(removed);
             if (k < steps) watch.add_step_cost(chunk_cost, rate_sum);
-            if (k == steps || !any_alive || watch.abandoned()) break;
+            if (k == steps || !any_alive) return steps;  // a removed particle's steps are not counted
+            if (watch.abandoned()) return k + 1;
             world.step();
             for (std::size_t i = first; i < last; ++i) {
                 Particle& p = to.particles[i];
@@ -448,6 +503,7 @@ private:
                 p.twist = world.body_twist(i - first);
             }
         }
+        return steps;
     }
 
     Engine engine_;

@@ -30,6 +30,12 @@ struct GoalBallParams {
     double rest_speed_mps = 0.005;        ///< > 0; linear speed counted as rest
     double rest_angular_speed_radps = 0.05;  ///< > 0; angular speed counted as rest
     double approach_radius_m = 0.005;     ///< `near`: enough particles this close (> radius_m)
+    /// `target`: the goal pose moved this far along `approach`, >= 0 m: goal
+    /// steering aims past the seat, so that the springs press the part into it
+    double steer_press_m = 0.005;
+    /// unit direction the part comes to the goal from (AssemblyTask: start to
+    /// goal), or zero; `target`'s press is along it
+    Vector3 approach = Vector3::Zero();
 
     void validate() const {
         require_finite_entries("goal.pose.position", goal.position);
@@ -39,6 +45,8 @@ struct GoalBallParams {
         require_in_left_open("goal.fraction", fraction, 0.0, 1.0);
         require_positive("goal.rest_speed_mps", rest_speed_mps);
         require_positive("goal.rest_angular_speed_radps", rest_angular_speed_radps);
+        require_non_negative("goal.steer_press_m", steer_press_m);
+        require_finite_entries("goal.approach", approach);
         if (!(approach_radius_m >= radius_m))
             detail::refuse("goal.approach_radius_m", detail::describe(approach_radius_m),
                            "must be >= goal.radius_m = " + detail::describe(radius_m));
@@ -95,6 +103,14 @@ public:
         const auto k = d.begin() + static_cast<std::ptrdiff_t>(required(d.size()) - 1);
         std::nth_element(d.begin(), k, d.end());
         return *k;
+    }
+
+    /// The mean pose to steer toward (models `TargetGoal`): the goal pose,
+    /// pressed `steer_press_m` along the approach, as [position; rotation vector].
+    [[nodiscard]] Vector6 target() const {
+        Vector6 out;
+        out << params_.goal.position + params_.steer_press_m * params_.approach, rotation_log(params_.goal.orientation);
+        return out;
     }
 
     /// The least number of the N particles that must reach the ball.

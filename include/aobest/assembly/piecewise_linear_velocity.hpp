@@ -19,6 +19,19 @@
 // randomly drawn duration (the trapezoid of the ramp), within the speed
 // limits. Distances weigh rotation by `steer_rotation_length_m`.
 //
+// Slides (a departure, off by default: `slide_probability`): from a belief
+// pressed into contact (the set point at least `slide_press_m` from the mean
+// controlled frame, the way the springs push the part), a share of the
+// samples keep the press: the linear end twist loses its component along
+// the press, so the set point moves along the contact face and the normal
+// force stays (a compliant slide). The rotation is drawn as usual.
+//
+// Fine moves (a departure, off by default: `fine_probability`): a share of
+// the samples have their end twist scaled by `fine_scale`. A seat the cloud
+// enters only within a few hundredths of a radian (Rail's clip: the whole
+// cloud flat on both lips under the torque limit) is a target the full-speed
+// ramps, up to 0.1 rad a segment, step over.
+//
 // Shortcuts (models `ShortcutSampler`, used by Best::refine): a run of
 // segments loses its holds and has its zig-zag straightened, with the same
 // displacement, durations and end twist.
@@ -49,6 +62,10 @@ struct PiecewiseLinearVelocityParams {
     double stop_duration_s = 0.2;          ///< stop controls: ramp to rest over this, > 0
     double settle_duration_s = 0.3;        ///< stop controls: then hold still this long, >= 0
     double steer_rotation_length_m = 0.05;  ///< steering distance: metres per radian, >= 0
+    double slide_probability = 0.0;  ///< share of slides from a pressed belief, in [0, 1]; 0 = the paper's controls
+    double slide_press_m = 0.002;    ///< least mean spring stretch that counts as pressed, > 0
+    double fine_probability = 0.0;   ///< share of fine moves, in [0, 1]; 0 = the paper's controls
+    double fine_scale = 0.2;         ///< a fine move's end twist over a drawn one's, in (0, 1]
 
     /// Most physics steps one segment may take: a segment's set points are
     /// ramped into memory, so a mistyped step (1e-9 s) is refused by name
@@ -73,6 +90,14 @@ struct PiecewiseLinearVelocityParams {
         require_positive("sampler.stop_duration_s", stop_duration_s);
         require_non_negative("sampler.settle_duration_s", settle_duration_s);
         require_non_negative("sampler.steer_rotation_length_m", steer_rotation_length_m);
+        require_non_negative("sampler.slide_probability", slide_probability);
+        if (slide_probability > 1.0)
+            detail::refuse("sampler.slide_probability", detail::describe(slide_probability), "must be <= 1");
+        require_positive("sampler.slide_press_m", slide_press_m);
+        require_non_negative("sampler.fine_probability", fine_probability);
+        if (fine_probability > 1.0)
+            detail::refuse("sampler.fine_probability", detail::describe(fine_probability), "must be <= 1");
+        require_in_left_open("sampler.fine_scale", fine_scale, 0.0, 1.0);
         const double longest = std::max({max_duration_s, stop_duration_s, settle_duration_s});
         if (!(longest / time_step_s <= max_steps_per_segment))
             detail::refuse(step_field, detail::describe(time_step_s),
@@ -80,6 +105,14 @@ struct PiecewiseLinearVelocityParams {
                                detail::describe(max_steps_per_segment) + " steps");
     }
 };
+
+/// The paper's random controls from `params`: no slides, no fine moves (with
+/// `algorithm1`, Algorithm 1 as written).
+[[nodiscard]] inline PiecewiseLinearVelocityParams paper_controls(PiecewiseLinearVelocityParams params) {
+    params.slide_probability = 0.0;
+    params.fine_probability = 0.0;
+    return params;
+}
 
 class PiecewiseLinearVelocity {
 public:
@@ -97,13 +130,38 @@ public:
         max_steps_ = static_cast<std::int64_t>(std::floor(params.max_duration_s / time_step_s + 1e-9));
     }
 
-    [[nodiscard]] SetPointRamp sample(const ParticleBelief& /*belief*/, Rng& rng) const {
+    [[nodiscard]] SetPointRamp sample(const ParticleBelief& belief, Rng& rng) const {
         SetPointRamp u;
         u.duration_s = sample_duration(rng);
         if (rng.uniform() < params_.stop_probability) return u;
         sample_ball(u.end_twist, 0, params_.max_linear_speed_mps, rng);
         sample_ball(u.end_twist, 3, params_.max_angular_speed_radps, rng);
+        if (params_.slide_probability > 0.0 && rng.uniform() < params_.slide_probability) {
+            const Vector3 press = free_press(belief);
+            if (press.norm() >= params_.slide_press_m) {
+                const Vector3 normal = press.normalized();
+                u.end_twist.head<3>() -= normal.dot(u.end_twist.head<3>()) * normal;
+            }
+        }
+        if (params_.fine_probability > 0.0 && rng.uniform() < params_.fine_probability) u.end_twist *= params_.fine_scale;
         return u;
+    }
+
+    /// The mean, over the alive particles, of the set point's offset from the
+    /// frame the controller drives (the way and the length the springs
+    /// stretch), on the free translational axes.
+    [[nodiscard]] Vector3 free_press(const ParticleBelief& belief) const {
+        Vector3 sum = Vector3::Zero();
+        std::size_t alive = 0;
+        for (std::size_t i = 0; i < belief.particle_count(); ++i) {
+            if (!belief.particles[i].alive) continue;
+            sum += belief.set_point.pose.position - belief.controlled_frame(i).position;
+            ++alive;
+        }
+        if (alive == 0) return Vector3::Zero();
+        for (int a = 0; a < 3; ++a)
+            if (!free_[static_cast<std::size_t>(a)]) sum[a] = 0.0;
+        return sum / static_cast<double>(alive);
     }
 
     /// Ramp the set point to rest over `stop_duration_s`, then hold it for

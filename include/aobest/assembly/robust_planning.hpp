@@ -220,7 +220,10 @@ RobustResult<Plan<ParticleBelief, SetPointRamp>> plan_robust(const PlanningDynam
     options.validate();
     AssemblyTask planned_task = task;
     if (options.goal_hold_s) planned_task.planner.goal_hold_s = *options.goal_hold_s;
-    if (options.algorithm1) planned_task.planner = algorithm1(planned_task.planner);
+    if (options.algorithm1) {
+        planned_task.planner = algorithm1(planned_task.planner);
+        planned_task.sampler = paper_controls(planned_task.sampler);
+    }
     auto planner = make_best(planning, planned_task, task.start_belief(options.particles, seed, options.nominal()),
                              seed);
     using PlanT = typename decltype(planner)::plan_type;

@@ -47,6 +47,11 @@ struct SegmentOutcome {
     /// the child invalid: `to` is then not a belief to keep, and cost and
     /// removed count only what was simulated.
     bool abandoned = false;
+    /// With `SegmentLimits::guard_force` (`GuardedDynamics`): the first step
+    /// k, 0 < k < steps, at which the guard measure rose to the guard, or 0
+    /// when it did not (the stop of a guarded move: the control cut there,
+    /// `truncated(from, control, k)`, ends where contact begins).
+    std::size_t guard_step = 0;
 };
 
 /// What the planner's isValid will accept of a segment, told to the backend
@@ -57,6 +62,10 @@ struct SegmentLimits {
     /// a segment whose cost reaches this is rejected (the AO-x bound minus
     /// the parent's cost-to-come)
     double max_cost = std::numeric_limits<double>::infinity();
+    /// > 0: report `SegmentOutcome::guard_step` for this level of the
+    /// dynamics' guard measure (the assembly model: the mean |f| of h over
+    /// the alive particles, N); 0: no guard. Changes nothing else.
+    double guard_force = 0.0;
 };
 
 template <class D>
@@ -95,6 +104,20 @@ concept AbandoningDynamics =
                                    const typename D::control_type& control, typename D::belief_type& to,
                                    typename D::workspace_type& workspace, const SegmentLimits& limits) {
         { dynamics.propagate(from, control, to, workspace, limits) } -> std::same_as<SegmentOutcome>;
+    };
+
+/// Refinement `GuardedDynamics`: guarded moves. Given
+/// `SegmentLimits::guard_force`, `propagate` reports where the segment's
+/// guard measure first rose to it (`SegmentOutcome::guard_step`), and
+/// `truncated(from, control, steps)` is the control that drives the first
+/// `steps` steps of `control` from `from`: the move stopped where contact
+/// began, which B-EST then expands as a control of its own
+/// (BestParams::guard_force_N).
+template <class D>
+concept GuardedDynamics =
+    AbandoningDynamics<D> && requires(const D& dynamics, const typename D::belief_type& from,
+                                      const typename D::control_type& control, std::size_t steps) {
+        { dynamics.truncated(from, control, steps) } -> std::same_as<typename D::control_type>;
     };
 
 }  // namespace aobest

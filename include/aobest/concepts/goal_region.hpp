@@ -35,4 +35,12 @@ concept GuidedGoal = GoalRegion<G, B> && requires(const G& goal, const B& belief
     { goal.distance(belief) } -> std::convertible_to<double>;
 };
 
+/// Refinement `TargetGoal`: `target()` is a point of the belief's projection
+/// space to steer toward, to reach the goal (B-EST's goal steering,
+/// BestParams::goal_steer_share, with a `SteeringSampler`).
+template <class G, class B>
+concept TargetGoal = GuidedGoal<G, B> && requires(const G& goal) {
+    { goal.target() } -> std::same_as<typename B::projection_type>;
+};
+
 }  // namespace aobest

@@ -566,6 +566,7 @@ using SceneRestriction = std::function<void(const SceneFile&)>;
     goal.number("rest_speed_mps", task.goal.rest_speed_mps);
     goal.number("rest_angular_speed_radps", task.goal.rest_angular_speed_radps);
     goal.number("approach_radius_m", task.goal.approach_radius_m);
+    goal.number("steer_press_m", task.goal.steer_press_m);
     goal.finish();
     auto noise = root.object("noise", empty);
     noise.number("translation_sigma_m", task.noise.translation_sigma_m);
@@ -613,6 +614,10 @@ using SceneRestriction = std::function<void(const SceneFile&)>;
     sampler.number("stop_duration_s", task.sampler.stop_duration_s);
     sampler.number("settle_duration_s", task.sampler.settle_duration_s);
     sampler.number("steer_rotation_length_m", task.sampler.steer_rotation_length_m);
+    sampler.number("slide_probability", task.sampler.slide_probability);
+    sampler.number("slide_press_m", task.sampler.slide_press_m);
+    sampler.number("fine_probability", task.sampler.fine_probability);
+    sampler.number("fine_scale", task.sampler.fine_scale);
     sampler.finish();
     auto cells = root.object("cells", empty);
     cells.number("position_m", task.cell_position_m);
@@ -638,6 +643,8 @@ using SceneRestriction = std::function<void(const SceneFile&)>;
     planner.number("goal_hold_s", task.planner.goal_hold_s);
     planner.count("guide_nodes", task.planner.guide_nodes, scene_limits::max_guide_nodes);
     planner.number("directed_share", task.planner.directed_share);
+    planner.number("guard_force_N", task.planner.guard_force_N);
+    planner.number("goal_steer_share", task.planner.goal_steer_share);
     planner.choice("belief_sampling", task.belief_sampling,
                    std::array{BeliefSampling::independent, BeliefSampling::stratified, BeliefSampling::polar},
                    "must be \"independent\", \"stratified\" or \"polar\"");

@@ -44,6 +44,17 @@
 // long, and the solution is the held node if it is in the goal too. The
 // plan's end then lets the grasps it did not plan for settle as well.
 //
+// A seventh, off by default (`guard_force_N`): with `GuardedDynamics`, a
+// drawn control whose segment runs into contact (the guard measure rises to
+// the guard) is also expanded cut at that step: a guarded move, whose node
+// holds the cloud where contact began.
+//
+// An eighth, off by default (`goal_steer_share`): with a `TargetGoal` and a
+// `SteeringSampler`, a share of the parents the goal bias draws are expanded
+// with a control steered toward the goal's target (for assembly: past the
+// seat along the approach, so the springs press the cloud into it) instead
+// of a random one.
+//
 // `algorithm1(params)` switches them all off: the paper's Algorithm 1.
 //
 // Parallel expansions (`batch_size`, `threads`): the parents and controls of
@@ -90,6 +101,7 @@ struct ExpansionStats {
     std::size_t over_cost = 0;           ///< cost-to-come reached the AO-x bound
     std::size_t too_few_survivors = 0;   ///< fewer particles than min_surviving_fraction
     std::size_t abandoned = 0;           ///< of the last two, stopped early by the dynamics
+    std::size_t guarded = 0;             ///< of all, guarded moves: controls cut where contact began
 
     [[nodiscard]] std::size_t tried() const noexcept {
         return accepted + out_of_bounds + too_long + over_cost + too_few_survivors;
@@ -122,6 +134,14 @@ public:
             else
                 workspaces_.push_back(dynamics_.make_workspace());
         }
+        if constexpr (!GuardedDynamics<Dynamics>)
+            if (params.guard_force_N > 0.0)
+                detail::refuse("planner.guard_force_N", detail::describe(params.guard_force_N),
+                               "needs dynamics that report a guard and cut a control (GuardedDynamics); use 0");
+        if constexpr (!TargetGoal<Goal, belief_type> || !SteeringSampler<Sampler, belief_type, control_type>)
+            if (params.goal_steer_share > 0.0)
+                detail::refuse("planner.goal_steer_share", detail::describe(params.goal_steer_share),
+                               "needs a goal with a target (TargetGoal) and a steering sampler (SteeringSampler); use 0");
         if constexpr (!HoldingSampler<Sampler, belief_type, control_type>)
             if (params.goal_hold_s > 0.0)
                 detail::refuse("planner.goal_hold_s", detail::describe(params.goal_hold_s),
@@ -145,8 +165,20 @@ public:
                 if (k > 0 && stop.reached(iterations_)) return failure(stop);
                 Expansion& e = batch_[k];
                 const auto node = accept(e.parent, e.control, e.too_long, e.outcome, e.child, cost_bound, min_alive);
+                if (node)
+                    if (const auto solution = solution_at(*node, cost_bound, min_alive, stop))
+                        return extract(*solution, stop);
+                if constexpr (GuardedDynamics<Dynamics>) {
+                    // A move past T_max is a guarded move of none: with
+                    // abandon_lost_segments it is not simulated.
+                    if (e.outcome.guard_step > 0 && !e.too_long) {
+                        if (stop.reached(iterations_)) return failure(stop);
+                        if (const auto solution =
+                                expand_guarded(e.parent, e.control, e.outcome.guard_step, cost_bound, min_alive, stop))
+                            return extract(*solution, stop);
+                    }
+                }
                 if (!node) continue;
-                if (const auto solution = solution_at(*node, cost_bound, min_alive, stop)) return extract(*solution, stop);
                 if constexpr (ApproachableGoal<Goal, belief_type> &&
                               StoppingSampler<Sampler, belief_type, control_type>) {
                     if (!params_.stop_near_goal || !goal_.near(tree_[*node].belief)) continue;
@@ -261,11 +293,15 @@ private:
         return static_cast<std::size_t>(std::ceil(params_.min_surviving_fraction * n - 1e-9));
     }
 
-    // sampleWeighted of Algorithm 1, with the goal bias when the goal guides.
-    std::size_t sample_parent() {
+    // sampleWeighted of Algorithm 1, with the goal bias when the goal guides;
+    // `guided` says whether the goal bias drew it.
+    std::size_t sample_parent(bool& guided) {
+        guided = false;
         if constexpr (GuidedGoal<Goal, belief_type>) {
-            if (params_.goal_bias > 0.0 && rng_.uniform() < params_.goal_bias && !closest_.empty())
+            if (params_.goal_bias > 0.0 && rng_.uniform() < params_.goal_bias && !closest_.empty()) {
+                guided = true;
                 return closest_.sample(rng_);
+            }
         }
         return cells_.sample(rng_);
     }
@@ -296,7 +332,14 @@ private:
                 return;
             }
         }
-        parent = sample_parent();
+        bool guided = false;
+        parent = sample_parent(guided);
+        if constexpr (TargetGoal<Goal, belief_type> && SteeringSampler<Sampler, belief_type, control_type>) {
+            if (guided && params_.goal_steer_share > 0.0 && rng_.uniform() < params_.goal_steer_share) {
+                control = sampler_.steer(tree_[parent].belief, goal_.target(), rng_);
+                return;
+            }
+        }
         control = sampler_.sample(tree_[parent].belief, rng_);
     }
 
@@ -326,8 +369,22 @@ private:
         }
         pool_->run(batch_.size(), [&](std::size_t k) {
             Expansion& e = batch_[k];
-            e.outcome = integrate(e.parent, e.control, e.too_long, e.child, workspaces_[k], cost_bound, min_alive);
+            e.outcome = integrate(e.parent, e.control, e.too_long, e.child, workspaces_[k], cost_bound, min_alive,
+                                  params_.guard_force_N);
         });
+    }
+
+    // The guarded move of a drawn control `u` from `parent` whose segment met
+    // the guard at `guard_step`: `u` cut there, expanded under isValid. The
+    // solution the new node gives, if any.
+    std::optional<std::size_t> expand_guarded(std::size_t parent, const control_type& u, std::size_t guard_step,
+                                              double cost_bound, std::size_t min_alive, const Termination& stop)
+        requires GuardedDynamics<Dynamics>
+    {
+        ++stats_.guarded;
+        const auto node = expand(parent, dynamics_.truncated(tree_[parent].belief, u, guard_step), cost_bound, min_alive);
+        if (!node) return std::nullopt;
+        return solution_at(*node, cost_bound, min_alive, stop);
     }
 
     // Whether the trajectory would pass T_max with `u` after `parent`: asked
@@ -338,13 +395,19 @@ private:
 
     // integrate of Algorithm 1. With `abandon_lost_segments`, a segment past
     // T_max is not simulated, and the dynamics learns the rest of isValid.
+    // `guard_force` > 0 asks the dynamics for the guard's step too, and then
+    // the segment runs to its end: a guard may lie past the step where the
+    // child is lost, and where a segment abandoned on several threads stops
+    // depends on their timing.
     SegmentOutcome integrate(std::size_t parent, const control_type& u, bool too_long, belief_type& child,
-                             typename Dynamics::workspace_type& workspace, double cost_bound,
-                             std::size_t min_alive) const {
+                             typename Dynamics::workspace_type& workspace, double cost_bound, std::size_t min_alive,
+                             double guard_force = 0.0) const {
         const auto& node = tree_[parent];
         if constexpr (AbandoningDynamics<Dynamics>) {
+            if (params_.abandon_lost_segments && too_long) return SegmentOutcome{.abandoned = true};
+            if (guard_force > 0.0)
+                return dynamics_.propagate(node.belief, u, child, workspace, SegmentLimits{.guard_force = guard_force});
             if (params_.abandon_lost_segments) {
-                if (too_long) return SegmentOutcome{.abandoned = true};
                 // A relative margin keeps rounding from abandoning a child
                 // that isValid would accept.
                 const double max_cost = cost_bound - node.cost + 1e-9 * cost_bound;

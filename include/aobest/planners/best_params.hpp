@@ -41,6 +41,17 @@ struct BestParams {
     /// projection is nearest a random target, with a control steered toward
     /// it (needs a `SteeringSampler`). 0 draws every expansion as EST does.
     double directed_share = 0.0;
+    /// Share of the parents the goal bias draws whose control steers toward
+    /// the goal's target instead of being drawn at random, in [0, 1] (needs a
+    /// `TargetGoal` and a `SteeringSampler`; 0: off, as in the paper).
+    double goal_steer_share = 0.0;
+    /// Guarded moves, >= 0 (0: off, as in the paper; needs `GuardedDynamics`):
+    /// when a drawn control's segment rises to this level of the dynamics'
+    /// guard measure (the assembly model: the particles' mean spring force,
+    /// N), the control cut at that step is expanded too, as an expansion of
+    /// its own. A random move that runs into contact then also leaves the
+    /// node where contact began, which the sampler cannot aim for.
+    double guard_force_N = 0.0;
     /// Expansions drawn together and integrated concurrently, >= 1. All
     /// parents of a batch are drawn before any of its children joins the
     /// tree, so the tree depends on the batch size (1: Algorithm 1 as
@@ -69,6 +80,10 @@ struct BestParams {
         if (!(directed_share < 1.0))
             detail::refuse("planner.directed_share", detail::describe(directed_share),
                            "must be < 1: the cells keep the tree complete");
+        require_non_negative("planner.guard_force_N", guard_force_N);
+        require_non_negative("planner.goal_steer_share", goal_steer_share);
+        if (goal_steer_share > 1.0)
+            detail::refuse("planner.goal_steer_share", detail::describe(goal_steer_share), "must be <= 1");
         require_nonzero_count("planner.batch_size", batch_size);
         require_thread_count("planner.threads", threads);
         require_positive("planner.max_plan_duration_s", max_plan_duration_s);
@@ -81,7 +96,8 @@ struct BestParams {
 };
 
 /// The paper's Algorithm 1 as written, from `params`: parents through the
-/// cells only, random controls only, one expansion at a time, the plan ended
+/// cells only, random controls only (none cut by a guard, none steered), one expansion at
+/// a time, the plan ended
 /// where the goal is first met. The isValid
 /// limits (survivors, T_max, cost bound) are kept; threads and abandoning
 /// lost segments do not change the tree and are kept too.
@@ -91,6 +107,8 @@ struct BestParams {
     params.goal_hold_s = 0.0;
     params.spread_cell = 0.0;
     params.directed_share = 0.0;
+    params.guard_force_N = 0.0;
+    params.goal_steer_share = 0.0;
     params.batch_size = 1;
     return params;
 }

@@ -39,6 +39,66 @@ TEST_CASE("sampled ramps respect speed bounds, duration quanta and the DoF proje
     CHECK(stops == doctest::Approx(n * 0.25).epsilon(0.05));
 }
 
+TEST_CASE("slides keep a pressed belief's press: the linear twist loses its component along it") {
+    PiecewiseLinearVelocityParams params;
+    params.stop_probability = 0.0;
+    const double dt = 0.001;
+    const PiecewiseLinearVelocity paper(params, DofProjection::planar3, dt);
+    params.slide_probability = 1.0;
+    params.slide_press_m = 0.002;
+    const PiecewiseLinearVelocity sliding(params, DofProjection::planar3, dt);
+    // One particle with the nominal grasp, the set point 4 mm below it and
+    // 3 mm to +x (a press into a face tilted from the floor); y is locked
+    // in the planar projection, so its offset is not part of the press.
+    ParticleBelief pressed;
+    pressed.particles.resize(1);
+    pressed.set_point.pose.position = Vector3(0.003, 0.05, -0.004);
+    const Vector3 press = sliding.free_press(pressed);
+    CHECK(press.isApprox(Vector3(0.003, 0.0, -0.004)));
+    Rng a(3), b(3);
+    for (int i = 0; i < 200; ++i) {
+        const SetPointRamp drawn = paper.sample(pressed, a);
+        (void)a.uniform();  // the slide's own draw, so that both streams stay aligned
+        const SetPointRamp slide = sliding.sample(pressed, b);
+        CHECK(slide.duration_s == drawn.duration_s);
+        CHECK(std::abs(slide.end_twist.head<3>().dot(press.normalized())) < 1e-15);
+        const Vector3 normal = press.normalized();
+        const Vector3 tangent = drawn.end_twist.head<3>() - normal.dot(drawn.end_twist.head<3>()) * normal;
+        CHECK((slide.end_twist.head<3>() - tangent).norm() < 1e-15);
+        CHECK(slide.end_twist.tail<3>() == drawn.end_twist.tail<3>());
+    }
+    // Less stretch than slide_press_m is not a press: the draw stands.
+    ParticleBelief touching = pressed;
+    touching.set_point.pose.position = Vector3(0.0, 0.0, -0.001);
+    Rng c(4), d(4);
+    const SetPointRamp free_draw = paper.sample(touching, c);
+    CHECK(sliding.sample(touching, d).end_twist == free_draw.end_twist);
+    CHECK(paper_controls(params).slide_probability == 0.0);
+}
+
+TEST_CASE("fine moves scale a share of the drawn twists down") {
+    PiecewiseLinearVelocityParams params;
+    const PiecewiseLinearVelocity paper(params, DofProjection::planar3, 0.001);
+    params.fine_probability = 0.25;
+    params.fine_scale = 0.1;
+    const PiecewiseLinearVelocity fine(params, DofProjection::planar3, 0.001);
+    const ParticleBelief belief;
+    Rng a(5), b(5);
+    int scaled = 0;
+    constexpr int n = 4000;
+    for (int i = 0; i < n; ++i) {
+        const SetPointRamp drawn = paper.sample(belief, a);
+        // The fine move's own draw, after every draw but a stop's.
+        const bool chosen = !drawn.end_twist.isZero(0.0) && a.uniform() < params.fine_probability;
+        const SetPointRamp u = fine.sample(belief, b);
+        REQUIRE(u.duration_s == drawn.duration_s);
+        REQUIRE(u.end_twist == (chosen ? (drawn.end_twist * 0.1).eval() : drawn.end_twist));
+        scaled += chosen ? 1 : 0;
+    }
+    CHECK(scaled == doctest::Approx(n * 0.8 * 0.25).epsilon(0.1));  // of the 80 % that are not stops
+    CHECK(paper_controls(params).fine_probability == 0.0);
+}
+
 TEST_CASE("the sampler refuses bounds it cannot honour") {
     PiecewiseLinearVelocityParams params;
     params.max_duration_s = 0.01;
@@ -48,6 +108,18 @@ TEST_CASE("the sampler refuses bounds it cannot honour") {
     params = {};
     params.max_linear_speed_mps = -1.0;
     CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, DofProjection::planar3, 0.001), doctest::Contains("-1"), InvalidInput);
+    params = {};
+    params.slide_probability = 1.5;
+    CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, DofProjection::planar3, 0.001),
+                         doctest::Contains("sampler.slide_probability"), InvalidInput);
+    params = {};
+    params.fine_scale = 1.5;
+    CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, DofProjection::planar3, 0.001),
+                         doctest::Contains("sampler.fine_scale"), InvalidInput);
+    params = {};
+    params.slide_press_m = 0.0;
+    CHECK_THROWS_WITH_AS(PiecewiseLinearVelocity(params, DofProjection::planar3, 0.001),
+                         doctest::Contains("sampler.slide_press_m"), InvalidInput);
 }
 
 TEST_CASE("a hold keeps the set point still for whole time steps, and refuses a duration it cannot take") {

@@ -20,6 +20,14 @@ struct ToyPegPlanner {
     [[nodiscard]] AssemblyBest<AnalyticPlanning> planner(std::uint64_t seed, std::size_t particles = 6) const {
         return make_best(dynamics, toy.task, toy.task.start_belief(particles, seed), seed);
     }
+
+    /// Six grasps of seed 2 above the block's top face, 12 mm beside the hole.
+    [[nodiscard]] ParticleBelief beside_the_hole() const {
+        ParticleBelief beside = toy.task.start_belief(6, 2);
+        for (auto& p : beside.particles) p.pose.position.x() += 0.012;
+        beside.set_point.pose.position.x() += 0.012;
+        return beside;
+    }
 };
 
 template <class Planner>
@@ -69,12 +77,9 @@ TEST_CASE("abandoning lost segments changes the physics spent, not the tree") {
 
 TEST_CASE("the dynamics abandons a segment as soon as too few particles are left") {
     const ToyPegPlanner toy;
-    const ParticleBelief start = toy.toy.task.start_belief(6, 2);
     // Straight down at speed onto the block beside the hole: the particles
     // over the top face break the force limit, one by one.
-    ParticleBelief beside = start;
-    for (auto& p : beside.particles) p.pose.position.x() += 0.012;
-    beside.set_point.pose.position.x() += 0.012;
+    const ParticleBelief beside = toy.beside_the_hole();
     SetPointRamp dive;
     dive.end_twist[2] = -0.1;
     dive.duration_s = 1.0;  // the set point ends 50 mm lower, 35 mm into the block
@@ -98,6 +103,100 @@ TEST_CASE("the dynamics abandons a segment as soon as too few particles are left
     const SegmentOutcome costly =
         toy.dynamics.propagate(beside, dive, cut, ws, SegmentLimits{.max_cost = 0.5 * complete.cost});
     CHECK(costly.abandoned);
+}
+
+TEST_CASE("the dynamics reports where a move first meets the guard, and cuts the control there") {
+    const ToyPegPlanner toy;
+    // Down beside the hole onto the block's top face: free flight, then the
+    // springs load up as the set point sinks into the block.
+    const ParticleBelief beside = toy.beside_the_hole();
+    SetPointRamp dive;
+    dive.end_twist[2] = -0.05;
+    dive.duration_s = 1.0;  // the set point ends 25 mm lower, 10 mm into the block
+    auto ws = toy.dynamics.make_workspace();
+    ParticleBelief full, guarded;
+    const SegmentOutcome plain = toy.dynamics.propagate(beside, dive, full, ws);
+    CHECK(plain.guard_step == 0);  // nobody asked
+    const double guard = 5.0;
+    const SegmentOutcome met = toy.dynamics.propagate(beside, dive, guarded, ws, SegmentLimits{.guard_force = guard});
+    CHECK(bitwise_equal(guarded, full));  // the guard changes nothing else
+    CHECK(same_bits(met.cost, plain.cost));
+    const std::size_t steps = toy.dynamics.steps_of(dive.duration_s);
+    REQUIRE(met.guard_step > 0);
+    REQUIRE(met.guard_step < steps);
+
+    // The cut control drives those steps and reaches the guard at its end,
+    // having been below it one step earlier.
+    const SetPointRamp cut = toy.dynamics.truncated(beside, dive, met.guard_step);
+    CHECK(toy.dynamics.steps_of(cut.duration_s) == met.guard_step);
+    const double share = static_cast<double>(met.guard_step) / static_cast<double>(steps);
+    CHECK(cut.end_twist[2] == doctest::Approx(dive.end_twist[2] * share));
+    auto mean_force = [&](const ParticleBelief& b) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < b.particle_count(); ++i)
+            sum += toy.dynamics.impedance().evaluate(b.particles[i], b.grasp_error(i), b.set_point).sample.wrench.head<3>().norm();
+        return sum / static_cast<double>(b.particle_count());
+    };
+    ParticleBelief at_guard, before;
+    (void)toy.dynamics.propagate(beside, cut, at_guard, ws);
+    (void)toy.dynamics.propagate(beside, toy.dynamics.truncated(beside, dive, met.guard_step - 1), before, ws);
+    CHECK(mean_force(at_guard) >= 0.99 * guard);
+    CHECK(mean_force(before) < guard * 1.01);
+    CHECK(at_guard.set_point.pose.position.z() > full.set_point.pose.position.z());
+
+    // A move that never loads the springs that much reports no guard.
+    SetPointRamp rise;
+    rise.end_twist[2] = 0.02;
+    rise.duration_s = 0.5;
+    ParticleBelief up;
+    CHECK(toy.dynamics.propagate(beside, rise, up, ws, SegmentLimits{.guard_force = guard}).guard_step == 0);
+    CHECK_THROWS_WITH_AS((void)toy.dynamics.truncated(beside, dive, 0), doctest::Contains("truncated.steps"), InvalidInput);
+    CHECK_THROWS_WITH_AS((void)toy.dynamics.truncated(beside, dive, steps + 1), doctest::Contains("truncated.steps"),
+                         InvalidInput);
+}
+
+TEST_CASE("guarded moves add the cut controls as expansions of their own, the same on any number of threads") {
+    ToyPegPlanner toy;
+    toy.toy.task.planner.guard_force_N = 5.0;
+    auto once = toy.planner(7);
+    toy.toy.task.planner.threads = 2;  // the particles in two chunks, whose guard steps meet
+    auto again = toy.planner(7);
+    toy.toy.task.planner.threads = 1;
+    toy.toy.task.planner.abandon_lost_segments = false;  // nor on abandoning lost segments
+    auto complete = toy.planner(7);
+    toy.toy.task.planner.abandon_lost_segments = true;
+    Termination sa = Termination::after_iterations(800), sb = sa, sc = sa;
+    const auto pa = once.plan(sa);
+    const auto pb = again.plan(sb);
+    const auto pc = complete.plan(sc);
+    CHECK(pa.solved() == pb.solved());
+    CHECK(pa.solved() == pc.solved());
+    if (pa.solved()) CHECK(same_plan(pa, pb));
+    if (pa.solved()) CHECK(same_plan(pa, pc));
+    require_same_tree(once, again);
+    require_same_tree(once, complete);
+    const ExpansionStats& stats = once.stats();
+    CHECK(stats.guarded > 0);
+    CHECK(stats.tried() == once.iterations());
+    // Some node's control is a sibling's cut short: the guarded move of a
+    // drawn one that also joined the tree.
+    const auto& tree = once.tree();
+    std::size_t cuts = 0;
+    for (std::size_t i = 1; i < tree.size(); ++i)
+        for (std::size_t j = 1; j < tree.size(); ++j) {
+            if (j == i || tree[j].parent != tree[i].parent || !(tree[j].control.duration_s > tree[i].control.duration_s))
+                continue;
+            const std::size_t steps = toy.dynamics.steps_of(tree[i].control.duration_s);
+            const SetPointRamp cut = toy.dynamics.truncated(tree[tree[i].parent].belief, tree[j].control, steps);
+            if (cut.end_twist == tree[i].control.end_twist) ++cuts;
+        }
+    CHECK(cuts > 0);
+    ToyPegPlanner plain;
+    auto off = plain.planner(7);
+    Termination sd = Termination::after_iterations(800);
+    (void)off.plan(sd);
+    CHECK(off.stats().guarded == 0);
+    CHECK(algorithm1(toy.toy.task.planner).guard_force_N == 0.0);
 }
 
 TEST_CASE("a trajectory longer than T_max is rejected, with or without its physics") {
@@ -138,6 +237,30 @@ TEST_CASE("the goal bias draws its parents from the closest nodes") {
     const auto [biased_distance, biased_depth] = closest_after(0.9);
     CHECK(biased_distance < unbiased_distance);
     CHECK(biased_depth > unbiased_depth);
+}
+
+TEST_CASE("goal steering expands the goal bias's parents toward the goal's target") {
+    // In free space the steered ramps carry the cloud straight to the goal:
+    // with every guided parent steered, the goal is reached in fewer
+    // expansions than with random controls from the same parents.
+    auto expansions_to_goal = [](double share) {
+        FreeSpaceTask fs;
+        fs.task.planner.goal_bias = 0.5;
+        fs.task.planner.goal_steer_share = share;
+        fs.task.goal.steer_press_m = 0.0;  // nothing to press into
+        auto planner = fs.planner(4);
+        Termination stop = Termination::after_iterations(20000);
+        REQUIRE(planner.plan(stop).solved());
+        return planner.iterations();
+    };
+    CHECK(expansions_to_goal(1.0) < expansions_to_goal(0.0));
+    // The target is the goal pose pressed along the approach from the start.
+    FreeSpaceTask fs;
+    fs.task.goal.steer_press_m = 0.004;
+    const ParticleGoalBall goal(fs.task.planning_goal());
+    const Vector3 way = (fs.task.goal.goal.position - fs.task.start.position).normalized();
+    CHECK(goal.target().head<3>().isApprox(fs.task.goal.goal.position + 0.004 * way));
+    CHECK(algorithm1(fs.task.planner).goal_steer_share == 0.0);
 }
 
 TEST_CASE("near the goal B-EST tries the stop controls") {
