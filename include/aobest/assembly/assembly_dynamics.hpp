@@ -284,13 +284,7 @@ public:
         }
         const double dt = engine_.time_step();
         for (std::size_t k = 0; k < steps; ++k) {
-            double sum = 0.0;
-            std::size_t alive = 0;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (!from.particles[i].alive || ws.removed_at_[i] <= k) continue;
-                sum += ws.rates_[i * steps + k];
-                ++alive;
-            }
+            const auto [sum, alive] = sum_over_alive(from, ws, ws.rates_, steps, k);
             const double mean = alive > 0 ? sum / static_cast<double>(alive) : 0.0;
             outcome.cost += dt * (cost_.time_rate() + mean);
         }
@@ -420,20 +414,30 @@ private:
         std::atomic<bool> abandoned_{false};
     };
 
+    // Step k of a particle-major per-step array (rates_, forces_), summed in
+    // particle order over the particles alive at k, and their count.
+    struct AliveSum {
+        double sum = 0.0;
+        std::size_t alive = 0;
+    };
+    [[nodiscard]] static AliveSum sum_over_alive(const ParticleBelief& from, const Workspace& ws,
+                                                 const std::vector<double>& values, std::size_t steps, std::size_t k) {
+        AliveSum out;
+        for (std::size_t i = 0; i < from.particle_count(); ++i) {
+            if (!from.particles[i].alive || ws.removed_at_[i] <= k) continue;
+            out.sum += values[i * steps + k];
+            ++out.alive;
+        }
+        return out;
+    }
+
     // The guard's step (see propagate): over the steps every chunk evaluated.
     [[nodiscard]] static std::size_t guard_step(const ParticleBelief& from, std::size_t steps, const Workspace& ws,
                                                 double guard_force) {
         const std::size_t evaluated = std::min(steps, *std::min_element(ws.chunk_steps_.begin(), ws.chunk_steps_.end()));
-        const std::size_t n = from.particle_count();
         bool below = false;
         for (std::size_t k = 0; k < evaluated; ++k) {
-            double sum = 0.0;
-            std::size_t alive = 0;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (!from.particles[i].alive || ws.removed_at_[i] <= k) continue;
-                sum += ws.forces_[i * steps + k];
-                ++alive;
-            }
+            const auto [sum, alive] = sum_over_alive(from, ws, ws.forces_, steps, k);
             if (alive == 0) return 0;
             const bool reached = sum >= guard_force * static_cast<double>(alive);
             if (reached && below && k > 0) return k;
