@@ -42,6 +42,7 @@ endfunction()
 aobest_add_test_executable(aobest-unit-tests
     unit/geometry/pose.cpp
     unit/geometry/convex_decomposition.cpp
+    unit/geometry/box_gap.cpp
     unit/physics/whitney.cpp
     unit/sampling/random.cpp
     unit/sampling/grid_cell_map.cpp
@@ -106,7 +107,7 @@ if(TARGET aobest::bullet)
     aobest_add_test_executable(aobest-bullet-tests backends/bullet/conformance.cpp backends/bullet/peg.cpp
         backends/bullet/meshes.cpp backends/bullet/benchmark_scenes.cpp backends/bullet/scene_fields.cpp
         backends/bullet/robust_planning.cpp backends/bullet/shapes.cpp
-        backends/bullet/goal_play.cpp)
+        backends/bullet/goal_play.cpp backends/bullet/contact_order.cpp)
     # peg_geometry.hpp: the benchmark's peg-in-hole meshes, built in code.
     target_include_directories(aobest-bullet-tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/benchmark_harness")
     target_link_libraries(aobest-bullet-tests PRIVATE aobest::bullet)

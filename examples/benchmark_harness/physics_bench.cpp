@@ -9,12 +9,14 @@
 //  - the share of planning time spent outside the physics step (planner
 //    overhead: impedance, cost, tree, cell map, threads);
 //  - B-EST's speed-up on two threads, against a trivially parallel loop in
-//    the same run, and the physics time that abandoning lost segments saves.
+//    the same run, and the physics time that abandoning lost segments saves;
+//  - Bullet's far-pair culling: B-EST on each shipped Bullet scene without
+//    and with it, the same tree (checked) in less time.
 // Each figure is the median of --repeats runs, on one thread. With --memory,
 // only the heap a B-EST tree takes per node (N = 10); with --meshes, only
-// Bullet's peg-3d rows and the mesh rows.
+// Bullet's peg-3d rows and the mesh rows; with --culling, only the culling rows.
 //
-//   aobest-physics-bench [--seconds 3] [--repeats 3] [--memory | --meshes]
+//   aobest-physics-bench [--seconds 3] [--repeats 3] [--memory | --meshes | --culling]
 
 #include "cli.hpp"
 #include "query.hpp"
@@ -286,6 +288,38 @@ void mesh_rows(const SceneFile& peg_mesh, const Figures& boxes, double seconds, 
                     f.contact_steps / boxes.contact_steps, f.expansions / boxes.expansions);
     }
 }
+
+// B-EST at N = 10 on one thread for a fixed number of expansions on each
+// shipped Bullet scene, without and with far-pair culling: the median time
+// of each over `repeats`, the speed-up, and whether the trees are the same
+// to the bit.
+void culling_rows(std::size_t repeats) {
+    std::printf("\nbullet far-pair culling (contact.cull_far_pairs), B-EST N = 10, one thread\n");
+    std::printf("%-16s %10s %12s %12s %9s %10s\n", "scene", "expansions", "off (s)", "on (s)", "speed-up",
+                "same tree");
+    const std::pair<const char*, std::size_t> rows[] = {{"peg-3d", 1000},      {"peg-5d", 1000},
+                                                        {"puzzle-3d", 1000},   {"puzzle-5d", 1000},
+                                                        {"rail-3d", 1000},     {"peg-3d-mesh", 400},
+                                                        {"chamfer-peg-3d", 300}, {"round-peg-3d", 100}};
+    for (const auto& [name, iterations] : rows) {
+        const SceneFile file = load_scene_file(shipped_scene(name));
+        AssemblyTask task = file.task;
+        task.planner.threads = 1;
+        std::vector<double> seconds[2], costs[2];
+        for (std::size_t r = 0; r < repeats; ++r)
+            for (const bool cull : {false, true}) {
+                bullet::BulletScene scene = bullet::scene_from(file);
+                scene.contact.cull_far_pairs = cull;
+                const auto dyn = make_planning_dynamics(bullet::BulletEngine(scene), task);
+                double s = 0.0;
+                std::tie(s, costs[cull]) = timed_best(dyn, task, iterations);
+                seconds[cull].push_back(s);
+            }
+        const double off = median(seconds[0]), on = median(seconds[1]);
+        std::printf("%-16s %10zu %12.2f %12.2f %8.2fx %10s\n", name, iterations, off, on, off / on,
+                    same_costs(costs[0], costs[1]) ? "yes" : "NO");
+    }
+}
 #endif
 
 void print(const char* backend, const char* scene, std::size_t n, const Figures& f) {
@@ -299,7 +333,7 @@ int run(int argc, char** argv) {
                     "threads' speed-up and what abandoning a doomed expansion saves; --memory: heap per tree node.");
     double seconds = 3.0;
     std::size_t repeats = 3;
-    bool memory = false, meshes = false;
+    bool memory = false, meshes = false, culling = false;
     app.add_option("--seconds", seconds, "measuring time of each figure")
         ->type_name("S")
         ->check(positive_number())
@@ -310,6 +344,7 @@ int run(int argc, char** argv) {
         ->capture_default_str();
     app.add_flag("--memory", memory, "only the heap per tree node");
     app.add_flag("--meshes", meshes, "only Bullet's peg-3d rows and the mesh rows beside them");
+    app.add_flag("--culling", culling, "only Bullet's far-pair culling rows");
     if (!app.read(argc, argv)) return 0;
     const analytic::ToyPeg toy = analytic::toy_peg();
     [[maybe_unused]] const SceneFile peg = load_scene_file(shipped_scene("peg-3d"));
@@ -323,6 +358,10 @@ int run(int argc, char** argv) {
     std::printf("%-9s %-8s %3s %14s %14s %12s %11s\n", "backend", "scene", "N", "free steps/s", "contact st/s",
                 "expansions/s", "overhead");
 #ifdef AOBEST_BENCH_WITH_BULLET
+    if (culling) {
+        culling_rows(repeats);
+        return 0;
+    }
     if (meshes) {
         const Figures boxes = measure(bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 10, seconds, repeats);
         print("bullet", "peg-3d", 10, boxes);
@@ -367,6 +406,7 @@ int run(int argc, char** argv) {
     abandon_saving("analytic", analytic::PlanarBoxEngine(toy.scene), toy.task, 6000);
 #ifdef AOBEST_BENCH_WITH_BULLET
     abandon_saving("bullet", bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 4000);
+    culling_rows(repeats);
 #endif
     return 0;
 }

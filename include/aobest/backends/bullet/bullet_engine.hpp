@@ -22,6 +22,8 @@
 
 #include "aobest/assembly/contact_engine.hpp"
 #include "aobest/backends/bullet/environment_mesh.hpp"
+#include "aobest/backends/bullet/far_pair_culling.hpp"
+#include "aobest/backends/bullet/ordered_contact_world.hpp"
 #include "aobest/backends/bullet/shapes.hpp"
 #include "aobest/errors.hpp"
 #include "aobest/geometry/box.hpp"
@@ -65,6 +67,12 @@ struct ContactParams {
     /// Triangle meshes' internal-edge correction (off only to show what it
     /// removes: a part sliding across a meshed face bumps on its edges).
     bool correct_internal_edges = true;
+    /// Skip the narrow phase of a body and an environment body whose boxes
+    /// are farther apart than Bullet's contact breaking threshold and whose
+    /// contact manifolds are empty (far_pair_culling.hpp): Bullet would find
+    /// nothing there, and every result is bit for bit the same. Off only to
+    /// measure what it saves.
+    bool cull_far_pairs = true;
 };
 
 struct BulletScene {
@@ -140,13 +148,6 @@ inline void add_environment_meshes(BulletScene& scene, EnvironmentMesh how, std:
 }
 
 namespace internal {
-
-inline btVector3 to_bt(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
-inline Vector3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-inline btTransform to_bt(const Pose& p) {
-    const auto& q = p.orientation;
-    return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), to_bt(p.position));
-}
 
 /// A convex hull shape for a piece's `vertices`. Bullet puts a hull's margin outside its
 /// points (a box's inside its extents), so the hull is first shrunk by the
@@ -249,11 +250,12 @@ public:
     BulletWorld(std::shared_ptr<const BulletScene> scene, std::size_t bodies) : scene_(std::move(scene)) {
         const BulletScene& s = *scene_;
         configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
-        dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
+        dispatcher_ = std::make_unique<internal::FarPairCullingDispatcher>(configuration_.get());
+        dispatcher_->set_enabled(s.contact.cull_far_pairs);
         broadphase_ = std::make_unique<btDbvtBroadphase>();
         solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-        world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                           configuration_.get());
+        world_ = std::make_unique<internal::OrderedContactWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                                 configuration_.get());
         world_->setGravity(btVector3(0, 0, 0));
         world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
         world_->getSolverInfo().m_numIterations = s.contact.solver_iterations;
@@ -269,6 +271,7 @@ public:
             env_info.m_friction = s.contact.environment_friction;
             env_info.m_startWorldTransform = internal::to_bt(pose);
             environment_.push_back(std::make_unique<btRigidBody>(env_info));
+            dispatcher_->add_environment(*environment_.back());
             world_->addRigidBody(environment_.back().get(), internal::environment_group, internal::object_group);
         };
         for (const Box& box : s.environment)
@@ -287,6 +290,7 @@ public:
             env_info.m_friction = s.contact.environment_friction;
             env_info.m_startWorldTransform = internal::to_bt(mesh.pose);
             environment_.push_back(std::make_unique<btRigidBody>(env_info));
+            dispatcher_->add_environment(*environment_.back());
             if (s.contact.correct_internal_edges)
                 environment_.back()->setCollisionFlags(environment_.back()->getCollisionFlags() |
                                                        btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
@@ -294,6 +298,7 @@ public:
         }
 
         object_shape_ = internal::make_shape(s.object, s.object_pieces, s.contact, children_);
+        dispatcher_->set_object(*object_shape_, bodies, s.contact.margin_m);
         const AxisMask free = free_axes(s.dof);
         bodies_.reserve(bodies);
         for (std::size_t k = 0; k < bodies; ++k) {
@@ -309,6 +314,7 @@ public:
             body->setFlags(0);
             body->setLinearFactor(btVector3(free[0], free[1], free[2]));
             body->setAngularFactor(btVector3(free[3], free[4], free[5]));
+            body->setUserIndex2(static_cast<int>(k));  // its place in the culling's cache
             bodies_.push_back(Body{std::move(body), false});
         }
     }
@@ -393,8 +399,12 @@ public:
             body.setAngularVelocity(body.getAngularVelocity() + dw * body.getAngularFactor());
             b.wrench.setZero();
         }
+        dispatcher_->begin_step();
         world_->stepSimulation(h, 0, h);
     }
+
+    /// The narrow phase's pairs so far and those culled (`cull_far_pairs`).
+    [[nodiscard]] PairCounts pair_counts() const noexcept { return dispatcher_->counts(); }
 
     [[nodiscard]] double penetration_depth(std::size_t k) const {
         struct Deepest : btCollisionWorld::ContactResultCallback {
@@ -420,12 +430,21 @@ public:
         if (!bodies_[k].in_world) return;
         const btCollisionObject* body = bodies_[k].body.get();
         const double h = scene_->time_step_s;
+        // In the solver's order (ordered_contact_world.hpp), not the
+        // dispatcher's, which the other bodies' history shuffles.
+        touching_.clear();
         for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
-            const btPersistentManifold& manifold = *dispatcher_->getManifoldByIndexInternal(m);
-            const bool on_a = manifold.getBody0() == body;
-            if (!on_a && manifold.getBody1() != body) continue;
-            for (int c = 0; c < manifold.getNumContacts(); ++c) {
-                const btManifoldPoint& point = manifold.getContactPoint(c);
+            const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
+            if (manifold->getNumContacts() > 0 && (manifold->getBody0() == body || manifold->getBody1() == body))
+                touching_.push_back(manifold);
+        }
+        std::sort(touching_.begin(), touching_.end(), [](const btPersistentManifold* a, const btPersistentManifold* b) {
+            return internal::manifold_order(*a) < internal::manifold_order(*b);
+        });
+        for (const btPersistentManifold* manifold : touching_) {
+            const bool on_a = manifold->getBody0() == body;
+            for (int c = 0; c < manifold->getNumContacts(); ++c) {
+                const btManifoldPoint& point = manifold->getContactPoint(c);
                 const double depth = -static_cast<double>(point.getDistance());
                 const double force = static_cast<double>(point.getAppliedImpulse()) / h;
                 if (depth < 0.0 && !(force > 0.0)) continue;
@@ -447,16 +466,17 @@ private:
 
     std::shared_ptr<const BulletScene> scene_;
     std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
-    std::unique_ptr<btCollisionDispatcher> dispatcher_;
+    std::unique_ptr<internal::FarPairCullingDispatcher> dispatcher_;
     std::unique_ptr<btBroadphaseInterface> broadphase_;
     std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
-    std::unique_ptr<btDiscreteDynamicsWorld> world_;
+    std::unique_ptr<internal::OrderedContactWorld> world_;
     std::vector<std::unique_ptr<btCollisionShape>> children_;
     std::vector<std::unique_ptr<btCollisionShape>> environment_shapes_;
     std::vector<internal::TriangleMeshShape> meshes_;
     std::unique_ptr<btCollisionShape> object_shape_;
     std::vector<std::unique_ptr<btRigidBody>> environment_;
     std::vector<Body> bodies_;
+    mutable std::vector<const btPersistentManifold*> touching_;  // scratch of `contacts`
 };
 
 class BulletEngine {
