@@ -95,6 +95,7 @@ target_compile_definitions(aobest-analytic-tests PRIVATE AOBEST_SCENE_DIR="${PRO
 # The known-answer suite (backends/known_answer.hpp), one executable per
 # backend: contact experiments whose outcome physics gives.
 aobest_add_test_executable(aobest-known-answer-analytic backends/analytic/known_answer.cpp LABELS known-answer)
+target_compile_definitions(aobest-known-answer-analytic PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # Mesh files (aobest::meshes, over Assimp): reading and convex pieces.
 if(TARGET aobest::meshes)
@@ -115,6 +116,7 @@ if(TARGET aobest::bullet)
         AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
     aobest_add_test_executable(aobest-known-answer-bullet backends/bullet/known_answer.cpp LABELS known-answer)
     target_link_libraries(aobest-known-answer-bullet PRIVATE aobest::bullet)
+    target_compile_definitions(aobest-known-answer-bullet PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
 
 if(TARGET aobest::simbody)
@@ -123,6 +125,7 @@ if(TARGET aobest::simbody)
     target_link_libraries(aobest-simbody-tests PRIVATE aobest::simbody)
     aobest_add_test_executable(aobest-known-answer-simbody backends/simbody/known_answer.cpp LABELS known-answer)
     target_link_libraries(aobest-known-answer-simbody PRIVATE aobest::simbody)
+    target_compile_definitions(aobest-known-answer-simbody PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
     target_compile_definitions(aobest-simbody-tests PRIVATE AOBEST_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/scenes"
         AOBEST_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 endif()

@@ -355,13 +355,15 @@ int run(int argc, char** argv) {
 #endif
         return 0;
     }
-    std::printf("%-9s %-8s %3s %14s %14s %12s %11s\n", "backend", "scene", "N", "free steps/s", "contact st/s",
-                "expansions/s", "overhead");
 #ifdef AOBEST_BENCH_WITH_BULLET
     if (culling) {
         culling_rows(repeats);
         return 0;
     }
+#endif
+    std::printf("%-9s %-8s %3s %14s %14s %12s %11s\n", "backend", "scene", "N", "free steps/s", "contact st/s",
+                "expansions/s", "overhead");
+#ifdef AOBEST_BENCH_WITH_BULLET
     if (meshes) {
         const Figures boxes = measure(bullet::BulletEngine(bullet::scene_from(peg)), peg.task, 10, seconds, repeats);
         print("bullet", "peg-3d", 10, boxes);

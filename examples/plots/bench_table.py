@@ -3,10 +3,11 @@
 scene, queries solved, median time to the first plan, median expansions to
 it and the median rate of expansions per second up to it (over the solved
 queries), and the mean Monte-Carlo success of the plans, strict and, where
-the file has it, as executed.
+the file has it, as executed. A file may be gzipped (FILE.json.gz, as the kept ones are).
 
     examples/plots/bench_table.py docs/results/planner-power/mean-pose-cells/peg-3d.json docs/results/planner-power/spread-cells/peg-3d.json ...
 """
+import gzip
 import json
 import statistics
 import sys
@@ -16,9 +17,13 @@ def cell(value, form):
     return "-" if value is None else form % value
 
 
+def load(path):
+    with (gzip.open(path, "rt") if path.endswith(".gz") else open(path)) as f:
+        return json.load(f)
+
+
 def row(path):
-    with open(path) as f:
-        data = json.load(f)
+    data = load(path)
     solved = [q for q in data["queries"] if q["solved"]]
     first = [q["time_to_first_s"] for q in solved]
 

@@ -6,6 +6,11 @@
 // (`Fixture::known_miss`), which the experiment then checks it still
 // misses by (so that a fixed engine, or a worse one, fails the test).
 //
+// Rail's clip (the part of several boxes, from the shipped rail-3d.json) is
+// its own template, `aobest_known_answer_rail`, for the engines that take
+// the scene; its fixture adds
+//   static engine_type from_scene(const SceneFile& file);
+//
 // A backend's test file defines a fixture type with
 //   using engine_type = ...;                        // a ContactEngine
 //   static constexpr const char* name = "...";
@@ -25,6 +30,7 @@
 
 #include "aobest/aobest.hpp"
 #include "aobest/geometry/box.hpp"
+#include "aobest/io/scene_file.hpp"
 #include "support/whitney.hpp"
 
 #include <doctest/doctest.h>
@@ -52,7 +58,7 @@ struct PlanarScene {
 };
 
 /// The experiments, for `known_miss`.
-enum class Experiment { press, slide, stick, jam, wedge };
+enum class Experiment { press, slide, stick, jam, wedge, rail };
 
 /// What an engine is known to give instead of the answer: the figure the
 /// experiment measures (its unit the experiment's), within `tolerance`.
@@ -199,7 +205,97 @@ struct JamCase {
     Motion motion;
 };
 
+/// A pose in the x-z plane: the part frame at (x, z), turned `tilt_rad` about y.
+inline Pose pose_xz(double x, double z, double tilt_rad) { return {Vector3(x, 0.0, z), rotation_about_y(tilt_rad)}; }
+
+/// Carries the set point, at rest, to `to` in `seconds` and brings it to
+/// rest there: a 0.05 s ramp up to the speed that covers the way, that speed,
+/// a 0.05 s ramp down (x, z and the tilt about y; the set point's way is
+/// straight, its turn uniform).
+template <class Dynamics>
+ParticleBelief carry(const Dynamics& dyn, ParticleBelief b, const Pose& to, double seconds,
+                     typename Dynamics::Workspace& ws) {
+    constexpr double ramp_s = 0.05;
+    Twist speed = Twist::Zero();
+    speed.head<3>() = (to.position - b.set_point.pose.position) / (seconds - ramp_s);
+    speed.tail<3>() = rotation_log(to.orientation * b.set_point.pose.orientation.inverse()) / (seconds - ramp_s);
+    ParticleBelief next;
+    for (const SetPointRamp& u : {SetPointRamp{speed, ramp_s}, SetPointRamp{speed, seconds - 2.0 * ramp_s},
+                                  SetPointRamp{Twist::Zero(), ramp_s}}) {
+        dyn.propagate(b, u, next, ws);
+        std::swap(b, next);
+        REQUIRE(b.particles[0].alive);
+    }
+    return b;
+}
+
+/// Rail's geometry as the clip uses it, from the scene file: the +x lip's
+/// outer top edge (world x-z), which the fixed hook's notch closes on, and
+/// that corner of the notch in the part frame (the hook's inner face, the
+/// body's bottom face): at the seat the two coincide.
+struct RailClip {
+    Vector2 lip_edge, notch_corner;
+
+    explicit RailClip(const SceneFile& file) {
+        // rail-3d.json: part boxes 0 the body, 1 the hook; environment box 4 the +x lip.
+        const Box& body = file.part.at(0);
+        const Box& hook = file.part.at(1);
+        const Box& lip = file.environment.at(4);
+        lip_edge = {lip.pose.position.x() + lip.half_extents.x(), lip.pose.position.z() + lip.half_extents.z()};
+        notch_corner = {hook.pose.position.x() - hook.half_extents.x(), body.pose.position.z() - body.half_extents.z()};
+    }
+
+    /// The part frame with the notch's corner on the lip's edge, turned `tilt_rad`.
+    [[nodiscard]] Pose hooked(double tilt_rad) const {
+        const double c = std::cos(tilt_rad), s = std::sin(tilt_rad);
+        // rotation_about_y: part x -> (c, -s) in world x-z, part z -> (s, c).
+        const Vector2 turned(c * notch_corner.x() + s * notch_corner.y(), -s * notch_corner.x() + c * notch_corner.y());
+        const Vector2 centre = lip_edge - turned;
+        return pose_xz(centre.x(), centre.y(), tilt_rad);
+    }
+};
+
 }  // namespace aobest::known_answer
+
+TEST_CASE_TEMPLATE_DEFINE("known answers: Rail", Fixture, aobest_known_answer_rail) {
+    using namespace aobest;
+    using namespace aobest::known_answer;
+    // A device clips onto a top-hat rail (IEC/EN 60715) by catching one lip
+    // with its fixed hook and turning about that lip until it lies flat on
+    // both. For the nominal grasp (the part where the set point says) the
+    // set point does that, slowly (quasi-static) and under the scene's own
+    // impedance and wrench limits: from the start (tilted 0.1 rad) to 3 mm
+    // beside the hooked pose, the notch below the lip; in under the lip;
+    // flat about the lip's edge in steps of 0.01 rad (each step a straight
+    // leg between poses on the arc: 0.5 µm off it); 0.5 mm into the seat;
+    // held 0.5 s. The answer: the fuse seated, inside the goal ball (1 mm)
+    // and at rest.
+    const SceneFile file = load_scene_file(std::string(AOBEST_SCENE_DIR) + "/rail-3d.json");
+    const RailClip clip(file);
+    const auto dyn = make_dynamics(Fixture::from_scene(file), file.task);
+    auto ws = dyn.make_workspace();
+    const double start_tilt = rotation_log(file.task.start.orientation).y();
+    ParticleBelief b = nominal_start_belief(file.task.start);
+    Pose beside = clip.hooked(start_tilt);
+    beside.position.x() += 0.003;
+    b = carry(dyn, b, beside, 1.0, ws);
+    b = carry(dyn, b, clip.hooked(start_tilt), 0.5, ws);
+    const int turns = static_cast<int>(std::lround(start_tilt / 0.01));
+    for (int k = 1; k <= turns; ++k) b = carry(dyn, b, clip.hooked(start_tilt * (1.0 - double(k) / turns)), 0.3, ws);
+    Pose pressed = file.task.goal.goal;
+    pressed.position.z() -= 0.0005;
+    b = carry(dyn, b, pressed, 0.3, ws);
+    b = hold(dyn, b, 0.5, ws);
+    const Particle& fuse = b.particles[0];
+    const GoalBallParams& goal = file.task.goal;
+    const double off_m = pose_distance(fuse.pose, goal.goal, goal.rotation_length_m);
+    std::printf("known-answer %-8s rail: seated at x %+.3f mm, z %+.3f mm, tilt %+.4f rad from the goal; %s\n",
+                Fixture::name, 1e3 * (fuse.pose.position.x() - goal.goal.position.x()),
+                1e3 * (fuse.pose.position.z() - goal.goal.position.z()), rotation_log(fuse.pose.orientation).y(),
+                ParticleGoalBall(goal).contains(b) ? "in the goal, at rest" : "NOT in the goal at rest");
+    check_figure<Fixture>(Experiment::rail, 0.0, "rail: hook, turn flat: distance to the goal (m)", off_m, 0.0,
+                          goal.radius_m);
+}
 
 TEST_CASE_TEMPLATE_DEFINE("known answers", Fixture, aobest_known_answer) {
     using namespace aobest;

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""Checks the table scripts of examples/plots (bench_table, anytime_table,
-particles_table) on small files whose figures are known by hand: the
+"""Checks the table scripts of examples/plots (bench_table, bench_pair,
+anytime_table, particles_table) on small files whose figures are known by hand: the
 medians, rates, falls and failure rates they print are the ones worked out
 here. Exits non-zero, naming the first disagreement.
 
     tables_from_known_files.py WORK_DIR"""
 import contextlib
+import gzip
 import io
 import json
 import os
@@ -13,6 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "examples", "plots"))
 import anytime_table  # noqa: E402
+import bench_pair  # noqa: E402
 import bench_table  # noqa: E402
 import particles_table  # noqa: E402
 
@@ -51,6 +53,26 @@ def bench_file(work):
 def check_bench_table(path):
     expect("bench_table row", bench_table.row(path),
            "| peg-3d | %s | 2/3 | 2.00 s | 350 | 150 | 90.0 %% | 95.0 %% |" % path)
+    # The same file gzipped, as the kept files are.
+    with open(path, "rb") as plain, gzip.open(path + ".gz", "wb") as packed:
+        packed.write(plain.read())
+    expect("bench_table row of a gzipped file", bench_table.row(path + ".gz"),
+           "| peg-3d | %s.gz | 2/3 | 2.00 s | 350 | 150 | 90.0 %% | 95.0 %% |" % path)
+
+
+def check_bench_pair(work):
+    # Before: seeds 1 and 2 solved (1 s and 3 s), 3 not; after: 1 and 3
+    # (0.5 s and 1.5 s), 2 not. Only seed 1 is solved on both sides: its
+    # cost 2 -> 1, its success 80 -> 100 % strict, 90 -> 100 % as executed.
+    def query(seed, solved, seconds=None, cost=None, strict=None, executed=None):
+        return {"seed": seed, "solved": solved, "time_to_first_s": seconds, "cost": cost,
+                "eval_success": strict, "eval_success_as_executed": executed}
+    before = write(os.path.join(work, "before.json"), {"scene": "peg-3d", "queries": [
+        query(1, True, 1.0, 2.0, 0.8, 0.9), query(2, True, 3.0, 4.0, 0.6, 0.7), query(3, False)]})
+    after = write(os.path.join(work, "after.json"), {"scene": "peg-3d", "queries": [
+        query(1, True, 0.5, 1.0, 1.0, 1.0), query(2, False), query(3, True, 1.5, 3.0, 0.5, 0.5)]})
+    expect("bench_pair row", bench_pair.row(before, after),
+           "| peg-3d | 2/3 → 2/3 | 2.00 s → 1.00 s | 1 | 2.0000 → 1.0000 | 80.0 % → 100.0 % | 90.0 % → 100.0 % |")
 
 
 def check_anytime_table(path, work):
@@ -105,9 +127,11 @@ def main():
     os.makedirs(work, exist_ok=True)
     path = bench_file(work)
     check_bench_table(path)
+    check_bench_pair(work)
     check_anytime_table(path, work)
     check_particles_table(work)
-    print("tables_from_known_files: bench_table, anytime_table and particles_table give the figures worked out by hand")
+    print("tables_from_known_files: bench_table, bench_pair, anytime_table and particles_table give the figures "
+          "worked out by hand")
 
 
 if __name__ == "__main__":

@@ -108,14 +108,16 @@ struct AssemblyTask {
     }
 
     /// The goal the planner plans into: the ball's radius times
-    /// `margins.goal_radius_fraction`, approached from the start. Plans are
-    /// judged on `goal`.
+    /// `margins.goal_radius_fraction`, approached (moved and turned) from
+    /// the start. Plans are judged on `goal`.
     [[nodiscard]] GoalBallParams planning_goal() const {
         margins.validate();
         GoalBallParams params = goal;
         params.radius_m *= margins.goal_radius_fraction;
         const Vector3 way = goal.goal.position - start.position;
         params.approach = way.norm() > 0.0 ? (way / way.norm()).eval() : Vector3::Zero();
+        const Vector3 turn = rotation_log(goal.goal.orientation * start.orientation.inverse());
+        params.approach_rotation = turn.norm() > 0.0 ? (turn / turn.norm()).eval() : Vector3::Zero();
         return params;
     }
 };

@@ -36,6 +36,14 @@ struct GoalBallParams {
     /// unit direction the part comes to the goal from (AssemblyTask: start to
     /// goal), or zero; `target`'s press is along it
     Vector3 approach = Vector3::Zero();
+    /// `target`: the goal orientation turned on this far, >= 0 rad, about
+    /// `approach_rotation`: a seat that takes the part flat wants the set
+    /// point turned past flat, so that every grasp's spring turns its part
+    /// onto the seat (Rail's clip: the grasps' tilts differ by 0.03 rad)
+    double steer_press_rad = 0.0;
+    /// unit axis the part turns about on its way to the goal (AssemblyTask:
+    /// start to goal, world frame), or zero
+    Vector3 approach_rotation = Vector3::Zero();
 
     void validate() const {
         require_finite_entries("goal.pose.position", goal.position);
@@ -46,7 +54,9 @@ struct GoalBallParams {
         require_positive("goal.rest_speed_mps", rest_speed_mps);
         require_positive("goal.rest_angular_speed_radps", rest_angular_speed_radps);
         require_non_negative("goal.steer_press_m", steer_press_m);
+        require_non_negative("goal.steer_press_rad", steer_press_rad);
         require_finite_entries("goal.approach", approach);
+        require_finite_entries("goal.approach_rotation", approach_rotation);
         if (!(approach_radius_m >= radius_m))
             detail::refuse("goal.approach_radius_m", detail::describe(approach_radius_m),
                            "must be >= goal.radius_m = " + detail::describe(radius_m));
@@ -106,10 +116,13 @@ public:
     }
 
     /// The mean pose to steer toward (models `TargetGoal`): the goal pose,
-    /// pressed `steer_press_m` along the approach, as [position; rotation vector].
+    /// pressed `steer_press_m` along the approach and turned `steer_press_rad`
+    /// on about the approach's axis, as [position; rotation vector].
     [[nodiscard]] Vector6 target() const {
+        const Eigen::Quaterniond past = rotation_exp(params_.steer_press_rad * params_.approach_rotation);
         Vector6 out;
-        out << params_.goal.position + params_.steer_press_m * params_.approach, rotation_log(params_.goal.orientation);
+        out << params_.goal.position + params_.steer_press_m * params_.approach,
+            rotation_log(past * params_.goal.orientation);
         return out;
     }
 

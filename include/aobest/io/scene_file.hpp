@@ -377,7 +377,7 @@ inline constexpr double max_contact_stiffness_N_per_m = 1e9;  ///< contact_sprea
 inline constexpr double max_contact_damping_Ns_per_m = 1e7;
 inline constexpr double max_time_rate_W = 1e6;
 inline constexpr double max_cost_cells = 1e6;
-inline constexpr double max_rotation_sigma_rad = 3.15;  ///< pi, rounded up
+inline constexpr double max_rotation_sigma_rad = 3.15;  ///< pi, rounded up (also a rotation press)
 inline constexpr double max_noise_scale = 100.0;
 /// B-EST's N: a tree node holds 128 bytes per particle, so 1000 particles
 /// make a minute's tree of ~10^4 nodes take ~1.3 GB.
@@ -432,6 +432,7 @@ inline void require_plausible(const SceneFile& scene) {
         {"goal.radius_m", task.goal.radius_m, lim::max_length_m},
         {"goal.rotation_length_m", task.goal.rotation_length_m, lim::max_length_m},
         {"goal.approach_radius_m", task.goal.approach_radius_m, lim::max_length_m},
+        {"goal.steer_press_rad", task.goal.steer_press_rad, lim::max_rotation_sigma_rad},
         {"goal.rest_speed_mps", task.goal.rest_speed_mps, lim::max_speed_mps},
         {"goal.rest_angular_speed_radps", task.goal.rest_angular_speed_radps, lim::max_angular_speed_radps},
         {"noise.translation_sigma_m", task.noise.translation_sigma_m, lim::max_length_m},
@@ -567,6 +568,7 @@ using SceneRestriction = std::function<void(const SceneFile&)>;
     goal.number("rest_angular_speed_radps", task.goal.rest_angular_speed_radps);
     goal.number("approach_radius_m", task.goal.approach_radius_m);
     goal.number("steer_press_m", task.goal.steer_press_m);
+    goal.number("steer_press_rad", task.goal.steer_press_rad);
     goal.finish();
     auto noise = root.object("noise", empty);
     noise.number("translation_sigma_m", task.noise.translation_sigma_m);

@@ -1,5 +1,7 @@
 #include "backends/known_answer.hpp"
 
+#include "aobest/backends/analytic/from_scene_file.hpp"
+
 namespace {
 
 struct AnalyticFixture {
@@ -29,3 +31,11 @@ struct AnalyticFixture {
 }  // namespace
 
 TEST_CASE_TEMPLATE_APPLY(aobest_known_answer, std::tuple<AnalyticFixture>);
+
+// Rail's clip is not run here: its part is four boxes, and the analytic
+// engine takes a part of one box. That limit, as the engine states it.
+TEST_CASE("known answers: Rail is refused by the analytic engine, which takes a part of one box") {
+    const aobest::SceneFile file = aobest::load_scene_file(std::string(AOBEST_SCENE_DIR) + "/rail-3d.json");
+    CHECK_THROWS_WITH_AS(aobest::analytic::require_supported(file),
+                         doctest::Contains("the analytic backend takes a part of one box"), aobest::InvalidInput);
+}

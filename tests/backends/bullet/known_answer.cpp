@@ -1,6 +1,6 @@
 #include "backends/known_answer.hpp"
 
-#include "aobest/backends/bullet/bullet_engine.hpp"
+#include "aobest/backends/bullet/from_scene_file.hpp"
 
 namespace {
 
@@ -21,6 +21,11 @@ struct BulletFixture {
         return engine_type(scene);
     }
 
+    static engine_type from_scene(const aobest::SceneFile& file) {
+        using namespace aobest;
+        return bullet::BulletEngine(bullet::scene_from(file));
+    }
+
     static std::optional<aobest::known_answer::Miss> known_miss(aobest::known_answer::Experiment e, double /*friction*/) {
         using aobest::known_answer::Experiment;
         using aobest::known_answer::Miss;
@@ -34,3 +39,4 @@ struct BulletFixture {
 }  // namespace
 
 TEST_CASE_TEMPLATE_APPLY(aobest_known_answer, std::tuple<BulletFixture>);
+TEST_CASE_TEMPLATE_APPLY(aobest_known_answer_rail, std::tuple<BulletFixture>);

@@ -1,6 +1,6 @@
 #include "backends/known_answer.hpp"
 
-#include "aobest/backends/simbody/simbody_engine.hpp"
+#include "aobest/backends/simbody/from_scene_file.hpp"
 
 namespace {
 
@@ -20,6 +20,11 @@ struct SimbodyFixture {
         return engine_type(scene);
     }
 
+    static engine_type from_scene(const aobest::SceneFile& file) {
+        using namespace aobest;
+        return simbody::SimbodyEngine(simbody::scene_from(file));
+    }
+
     static std::optional<aobest::known_answer::Miss> known_miss(aobest::known_answer::Experiment e, double friction) {
         using aobest::known_answer::Experiment;
         using aobest::known_answer::Miss;
@@ -36,3 +41,4 @@ struct SimbodyFixture {
 }  // namespace
 
 TEST_CASE_TEMPLATE_APPLY(aobest_known_answer, std::tuple<SimbodyFixture>);
+TEST_CASE_TEMPLATE_APPLY(aobest_known_answer_rail, std::tuple<SimbodyFixture>);

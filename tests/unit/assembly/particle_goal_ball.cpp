@@ -1,3 +1,4 @@
+#include "aobest/assembly/assembly_task.hpp"
 #include "aobest/assembly/particle_goal_ball.hpp"
 
 #include <doctest/doctest.h>
@@ -77,4 +78,22 @@ TEST_CASE("the goal distance is the distance within which the required share of 
     b.particles[3].alive = false;
     b.particles[2].alive = false;
     CHECK(std::isinf(goal.distance(b)));
+}
+
+TEST_CASE("the steering target lies past the goal: pressed along the way there and turned on past its orientation") {
+    AssemblyTask task;
+    task.start = Pose{Vector3(0.012, 0.0, 0.055), rotation_about_y(0.1)};
+    task.goal.goal = Pose{Vector3(0.0, 0.0, 0.04), rotation_about_y(0.0)};
+    task.goal.steer_press_m = 0.004;
+    task.goal.steer_press_rad = 0.03;
+    const GoalBallParams planning = task.planning_goal();
+    CHECK(planning.approach_rotation.isApprox(Vector3(0.0, -1.0, 0.0)));
+    const Vector6 target = ParticleGoalBall(planning).target();
+    const Vector3 way = (task.goal.goal.position - task.start.position).normalized();
+    CHECK(target.head<3>().isApprox(task.goal.goal.position + 0.004 * way));
+    // The start turns by -0.1 about y to the goal; the target 0.03 further.
+    CHECK(target.tail<3>().isApprox(Vector3(0.0, -0.03, 0.0)));
+    // No press in rotation (the default): the goal's own orientation.
+    task.goal.steer_press_rad = 0.0;
+    CHECK(ParticleGoalBall(task.planning_goal()).target().tail<3>().isZero(1e-15));
 }

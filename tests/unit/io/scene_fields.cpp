@@ -96,6 +96,7 @@ const std::vector<FieldRow<Model>> rows{
      becomes(0.1)},
     {"goal.approach_radius_m", "0.008", [](const Model& m) { return goal(m).approach_radius_m; }, becomes(0.008)},
     {"goal.steer_press_m", "0.003", [](const Model& m) { return goal(m).steer_press_m; }, becomes(0.003)},
+    {"goal.steer_press_rad", "0.04", [](const Model& m) { return goal(m).steer_press_rad; }, becomes(0.04)},
     {"noise.translation_sigma_m", "0.005", [](const Model& m) { return grasp_spread(m, 0); }, scales_by(2.0)},
     {"noise.rotation_sigma_rad", "0.03", [](const Model& m) { return grasp_spread(m, 4); }, scales_by(2.0)},
     {"contact_spread.friction", "[0.1, 0.2]",

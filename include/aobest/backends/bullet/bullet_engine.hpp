@@ -7,8 +7,12 @@
 // this relies on (measured on Debian's Bullet 3.24, re-measured by the conformance
 // suite):
 //  - `stepSimulation(h, 0)` takes exactly one step of h;
-//  - with `m_deterministicOverlappingPairs` each body's result is the same as
-//    if it were alone in the world;
+//  - with `m_deterministicOverlappingPairs` and each body's contacts solved
+//    in an order of its own (ordered_contact_world.hpp), each body's result
+//    is the same as if it were alone in the world;
+//  - a pair's narrow phase adds nothing while the two are farther apart
+//    than the contact breaking threshold and hold no point, so it is skipped
+//    (far_pair_culling.hpp);
 //  - a restore is bit-repeatable once velocities, the centre-of-mass
 //    transform and the forces are set and the body's cached contact pairs are
 //    cleaned from the broadphase;
