@@ -442,9 +442,7 @@ public:
             if (manifold->getNumContacts() > 0 && (manifold->getBody0() == body || manifold->getBody1() == body))
                 touching_.push_back(manifold);
         }
-        std::sort(touching_.begin(), touching_.end(), [](const btPersistentManifold* a, const btPersistentManifold* b) {
-            return internal::manifold_order(*a) < internal::manifold_order(*b);
-        });
+        std::sort(touching_.begin(), touching_.end(), internal::solved_before);
         for (const btPersistentManifold* manifold : touching_) {
             const bool on_a = manifold->getBody0() == body;
             for (int c = 0; c < manifold->getNumContacts(); ++c) {

@@ -42,6 +42,11 @@ inline std::tuple<int, int, int> manifold_order(const btPersistentManifold& mani
             body_first ? point.m_index0 : point.m_index1};
 }
 
+/// The solver's order of two manifolds holding points.
+inline bool solved_before(const btPersistentManifold* a, const btPersistentManifold* b) {
+    return manifold_order(*a) < manifold_order(*b);
+}
+
 class OrderedContactWorld : public btDiscreteDynamicsWorld {
 public:
     using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
@@ -55,9 +60,7 @@ protected:
             if (manifold->getNumContacts() > 0 && dispatcher.needsResponse(manifold->getBody0(), manifold->getBody1()))
                 manifolds_.push_back(manifold);
         }
-        std::sort(manifolds_.begin(), manifolds_.end(), [](const btPersistentManifold* a, const btPersistentManifold* b) {
-            return manifold_order(*a) < manifold_order(*b);
-        });
+        std::sort(manifolds_.begin(), manifolds_.end(), solved_before);
         bodies_.clear();
         for (int i = 0; i < getNumCollisionObjects(); ++i)
             if (btCollisionObject* object = getCollisionObjectArray()[i]; !object->isStaticOrKinematicObject())
